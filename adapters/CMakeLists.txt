@@ -1,0 +1,25 @@
+# Each engine's adapter is its own library; the registry links them all.
+add_subdirectory(reference)
+add_subdirectory(liggghts)
+add_subdirectory(yade)
+
+add_library(dembench_adapters registry.cpp)
+add_library(dembench::adapters ALIAS dembench_adapters)
+target_include_directories(dembench_adapters PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(dembench_adapters PUBLIC dembench::common
+  dembench::adapter_reference dembench::adapter_liggghts dembench::adapter_yade)
+dembench_set_warnings(dembench_adapters)
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(engine_registry_tests engine
+    SOURCES tests/test_registry.cpp
+    LIBS dembench::adapters)
+endif()
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(engine_conformance_tests engine
+    SOURCES tests/test_engine_conformance.cpp
+    LIBS dembench::adapters tomlplusplus::tomlplusplus
+    TIMEOUT 600)
+endif()

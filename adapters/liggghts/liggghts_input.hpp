@@ -1,0 +1,63 @@
+#pragma once
+// The LIGGGHTS run of one case: the input deck, the read_data file, and the
+// facts about them that the converter needs afterwards (file names, output
+// intervals, which LIGGGHTS atom id is which particle). Internal to the
+// LIGGGHTS adapter; exposed as a header so the adapter's tests can reach it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dembench/case.hpp"
+#include "dembench/engine.hpp"
+#include "dembench/trajectory.hpp"
+
+namespace dembench::liggghts {
+
+// File names inside the run folder, fixed so a user can find them.
+inline constexpr const char* kDeckFile = "in.dembench";
+inline constexpr const char* kDataFile = "data.dembench";
+inline constexpr const char* kLogFile = "log.liggghts";
+inline constexpr const char* kParticleDump = "dump.particles";
+inline constexpr const char* kContactDump = "dump.contacts";
+inline constexpr const char* kWallFile = "walls.txt";
+
+// One LIGGGHTS atom type per (kind, material) combination: materials are set
+// per type, and walls need types of their own so wall-wall pairs can be
+// excluded from the neighbour list.
+struct AtomType {
+  ParticleKind kind = ParticleKind::bed;
+  std::int32_t material = 0;  // index into ParticleTable::material_names
+};
+
+struct RunPlan {
+  std::string deck;  // text of kDeckFile
+  std::string data;  // text of kDataFile
+  // The particle table as run: the state's, except that the top wall's
+  // density is set so that its mass is P A / g.
+  ParticleTable particles;
+  std::vector<AtomType> types;       // LIGGGHTS type t is types[t - 1]
+  double dt = 0.0;
+  long long max_steps = 0;           // steps if no stop condition fires
+  long long output_offset = 0;       // steps run before the output's step 0
+  long long frame_every = 0;         // steps between particle/contact frames (0: none)
+  long long wall_every = 0;          // steps between wall samples (0: none)
+  bool contacts = false;             // contact dump written
+  bool walls = false;                // wall file written
+  int ranks = 1;
+};
+
+// Builds the deck and data file for `c` started from `state` (SPEC §3-§4 for
+// shear cases, the two-body test of §9 for collision cases). Particle index i
+// of the state becomes LIGGGHTS atom id i + 1. Throws CaseError or
+// EngineError for a case/state this adapter cannot realise.
+RunPlan plan_run(const Case& c, const State& state, const RunOptions& options);
+
+// The wall surfaces that bound the gap h = top - bottom, for the linear
+// start profile, the strain clock and the intruder stop.
+struct WallPlanes {
+  double bottom = 0.0;  // top of the lowest bottom-wall sphere
+  double top = 0.0;     // underside of the highest top-wall sphere
+};
+WallPlanes wall_planes(const State& state);
+
+}  // namespace dembench::liggghts

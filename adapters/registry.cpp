@@ -1,0 +1,27 @@
+#include <fmt/format.h>
+
+#include "dembench/engine.hpp"
+#include "dembench/engine_factories.hpp"
+#include "dembench/error.hpp"
+
+namespace dembench {
+
+const std::vector<EngineInfo>& engine_registry() {
+  static const std::vector<EngineInfo> registry{
+      {"reference", "reference_dem, the suite's own engine (in process)", make_reference_engine},
+      {"liggghts", "LIGGGHTS-PUBLIC 3.8 (Debian package liggghts)", make_liggghts_engine},
+      {"yade", "YADE 2023.02a (Debian package yade)", make_yade_engine},
+  };
+  return registry;
+}
+
+std::unique_ptr<Engine> make_engine(const std::string& name) {
+  std::string known;
+  for (const auto& info : engine_registry()) {
+    if (info.name == name) return info.factory();
+    known += (known.empty() ? "" : ", ") + info.name;
+  }
+  throw EngineError(fmt::format("Unknown engine '{}'; the registered engines are: {}.", name, known));
+}
+
+}  // namespace dembench

@@ -1,0 +1,223 @@
+// cases/shear_quick.toml end to end through YADE from the shared state of
+// dembench::prepare_shear_state, with the strains shortened so the run takes
+// well under a minute: the trajectory validates, the core's velocity profile
+// is linear, the top wall carries the set load, the intruders sink.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <numeric>
+#include <optional>
+#include <vector>
+
+#include "dembench/case.hpp"
+#include "dembench/engine.hpp"
+#include "dembench/error.hpp"
+#include "dembench/reference_prepare.hpp"
+#include "dembench/trajectory.hpp"
+#include "yade_script.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dembench::ParticleKind;
+
+constexpr double kPreshearStrain = 0.5;  // the case says 5: shortened for the test
+constexpr double kMaxStrain = 1.5;       // the case says 20
+
+struct ShearRun {
+  dembench::Case c;
+  dembench::State state;
+  dembench::RunResult result;
+  dembench::Trajectory traj;
+  dembench::yade::WallPlanes planes;
+  double preshear_end = 0.0;
+  std::string error;
+};
+
+// The shared state depends only on the case's geometry and protocol seed, not
+// on the strains shortened here. Preparing it takes minutes on a contended
+// CI machine, so it is kept in the build tree, keyed by the case file's hash.
+dembench::State shared_state(const dembench::Case& c) {
+  const auto cache = fs::path(DEMBENCH_BINARY_DIR) / "test_states" / ("shear_quick_" + c.sha256().substr(0, 16) + ".h5");
+  if (fs::exists(cache)) return dembench::read_state(cache);
+  dembench::State s = dembench::prepare_shear_state(c, {}, 1);
+  fs::create_directories(cache.parent_path());
+  dembench::write_trajectory(cache, s);
+  return s;
+}
+
+ShearRun& shear_run() {
+  static ShearRun run = [] {
+    ShearRun r;
+    try {
+      r.c = dembench::load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_quick.toml");
+      r.state = shared_state(r.c);
+      r.c.shear.protocol.preshear_strain = kPreshearStrain;
+      r.c.shear.protocol.max_strain = kMaxStrain;
+      r.c.source_text += "\n# YADE adapter test: preshear_strain = 0.5, max_strain = 1.5\n";
+      r.planes = dembench::yade::measure_wall_planes(r.state);
+      const double h = r.planes.y_top - r.planes.y_bottom;
+      r.preshear_end = kPreshearStrain * h / r.c.shear.driving.top_velocity;
+      const auto dir = fs::temp_directory_path() / ("dembench_yade_shear_" + std::to_string(::getpid()));
+      fs::create_directories(dir);
+      dembench::RunOptions o;
+      o.work_dir = dir / "run";
+      o.timeout = std::chrono::seconds(400);
+      r.result = dembench::make_engine("yade")->run(r.c, r.state, dir / "traj.h5", o);
+      r.traj = dembench::read_trajectory(dir / "traj.h5");
+      const auto& t = r.result.timing;
+      std::printf("shear_quick (shortened) on YADE: %zu particles, %lld steps, loop %.2f s, %.3g particle-steps/s, "
+                  "%.3g ms/step\n",
+                  r.state.particles.size(), static_cast<long long>(t.steps), t.loop_seconds,
+                  static_cast<double>(t.steps) * static_cast<double>(r.state.particles.size()) / t.loop_seconds,
+                  1e3 * t.loop_seconds / static_cast<double>(t.steps));
+      if (std::getenv("DEMBENCH_KEEP_TEST_FILES") == nullptr) fs::remove_all(dir);
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    return r;
+  }();
+  return run;
+}
+
+class YadeShearQuick : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto& r = shear_run();
+    if (!r.error.empty()) GTEST_FAIL() << r.error;
+  }
+};
+
+TEST_F(YadeShearQuick, TrajectoryValidates) {
+  const auto& r = shear_run();
+  const auto& t = r.traj;
+  EXPECT_EQ(t.header.engine, "yade");
+  EXPECT_FALSE(t.header.engine_version.empty());
+  EXPECT_EQ(t.header.case_sha256, r.c.sha256());
+  const auto n = r.state.particles.size();
+  ASSERT_EQ(t.particles.size(), n);
+  // Production only, one frame per 0.25 strain: 1 of strain gives 4 frames.
+  const double strain_time = (r.planes.y_top - r.planes.y_bottom) / r.c.shear.driving.top_velocity;
+  EXPECT_EQ(t.frames.size(), static_cast<std::size_t>(std::llround((kMaxStrain - kPreshearStrain) / 0.25)));
+  EXPECT_NEAR(t.frames.front().time, r.preshear_end + 0.25 * strain_time, 2 * r.result.timing.dt);
+  ASSERT_EQ(t.contacts.size(), t.frames.size());
+  EXPECT_EQ(t.walls.size(), 40U);
+  for (const auto& f : t.frames) {
+    double top = -1.0;  // the top wall rises as the bed dilates under shear
+    for (std::size_t i = 0; i < n; ++i)
+      if (t.particles.kind[i] == ParticleKind::wall_top) top = std::max(top, f.position[i].y());
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = f.position[i];
+      ASSERT_TRUE(p.allFinite());
+      EXPECT_GE(p.x(), 0.0);
+      EXPECT_LT(p.x(), t.box.lx);
+      EXPECT_GE(p.z(), 0.0);
+      EXPECT_LT(p.z(), t.box.lz);
+      const auto k = t.particles.kind[i];
+      if (k == ParticleKind::bed || k == ParticleKind::intruder) {
+        EXPECT_GT(p.y(), r.planes.y_bottom);
+        EXPECT_LT(p.y(), top);
+      }
+    }
+  }
+  // Contacts join real overlapping pairs and push them apart.
+  const auto& cl = t.contacts.back();
+  ASSERT_GT(cl.size(), n / 10);
+  const auto& f = t.frames.back();
+  for (std::size_t c = 0; c < cl.size(); ++c) {
+    const auto a = static_cast<std::size_t>(cl.pair[c][0]), b = static_cast<std::size_t>(cl.pair[c][1]);
+    EXPECT_GT(cl.overlap[c], 0.0);
+    dembench::Vec3 d = f.position[a] - f.position[b];  // minimum image in x and z
+    d.x() -= t.box.lx * std::round(d.x() / t.box.lx);
+    d.z() -= t.box.lz * std::round(d.z() / t.box.lz);
+    EXPECT_NEAR(t.particles.radius[a] + t.particles.radius[b] - d.norm(), cl.overlap[c], 1e-6 * d.norm());
+    EXPECT_GE(cl.force_normal[c].dot(d), 0.0);
+  }
+  EXPECT_GT(r.result.timing.steps, 0);
+  EXPECT_GT(r.result.timing.loop_seconds, 0.0);
+}
+
+// Binned <v_x>(y) over the core (2 d from each wall) is a straight line.
+TEST_F(YadeShearQuick, CoreVelocityProfileIsLinear) {
+  const auto& r = shear_run();
+  const double d = r.c.shear.geometry.diameter;
+  const double lo = r.planes.y_bottom + 2 * d, hi = r.planes.y_top - 2 * d;
+  constexpr int kBins = 8;
+  std::vector<double> sum(kBins, 0.0), count(kBins, 0.0);
+  for (const auto& f : r.traj.frames)
+    for (std::size_t i = 0; i < f.position.size(); ++i) {
+      const auto k = r.traj.particles.kind[i];
+      if (k != ParticleKind::bed) continue;
+      const double y = f.position[i].y();
+      if (y < lo || y >= hi) continue;
+      const int b = std::min(kBins - 1, static_cast<int>((y - lo) / (hi - lo) * kBins));
+      sum[static_cast<std::size_t>(b)] += f.velocity[i].x();
+      count[static_cast<std::size_t>(b)] += 1;
+    }
+  std::vector<double> ys, vs;
+  for (int b = 0; b < kBins; ++b) {
+    const auto k = static_cast<std::size_t>(b);
+    ASSERT_GT(count[k], 0) << "empty bin " << b;
+    ys.push_back(lo + (b + 0.5) * (hi - lo) / kBins);
+    vs.push_back(sum[k] / count[k]);
+  }
+  const double my = std::accumulate(ys.begin(), ys.end(), 0.0) / kBins;
+  const double mv = std::accumulate(vs.begin(), vs.end(), 0.0) / kBins;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (int b = 0; b < kBins; ++b) {
+    const auto k = static_cast<std::size_t>(b);
+    sxy += (ys[k] - my) * (vs[k] - mv);
+    sxx += (ys[k] - my) * (ys[k] - my);
+    syy += (vs[k] - mv) * (vs[k] - mv);
+  }
+  const double slope = sxy / sxx;
+  const double r2 = sxy * sxy / (sxx * syy);
+  const double nominal = r.c.shear.driving.top_velocity / (r.planes.y_top - r.planes.y_bottom);
+  std::printf("core profile: shear rate %.3f 1/s (U/h = %.3f), r^2 = %.4f\n", slope, nominal, r2);
+  EXPECT_GT(r2, 0.95);
+  EXPECT_GT(slope, 0.3 * nominal);
+  EXPECT_LT(slope, 1.5 * nominal);
+}
+
+// Under constant pressure the top wall's mean contact force balances P A.
+TEST_F(YadeShearQuick, TopWallCarriesTheSetLoad) {
+  const auto& r = shear_run();
+  const double load = r.c.shear.driving.pressure * r.traj.box.lx * r.traj.box.lz;
+  double sum = 0;
+  for (const auto& w : r.traj.walls) sum += w.top_force.y();
+  const double mean = sum / static_cast<double>(r.traj.walls.size());
+  std::printf("top wall: mean force %.5f N for a load of %.5f N\n", mean, load);
+  EXPECT_NEAR(mean, load, 0.05 * load);
+}
+
+// Under modified gravity the heavy intruders sink through the sheared bed
+// (from the first production frame: during the pre-shear without gravity
+// they rise with the dilating bed), while the bed's mean height stays put.
+TEST_F(YadeShearQuick, IntrudersSink) {
+  const auto& r = shear_run();
+  auto mean_y = [&](const dembench::Frame& f, ParticleKind kind) {
+    double s = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < f.position.size(); ++i)
+      if (r.traj.particles.kind[i] == kind) {
+        s += f.position[i].y();
+        ++n;
+      }
+    return s / n;
+  };
+  const double d = r.c.shear.geometry.diameter;
+  const auto& first = r.traj.frames.front();
+  const auto& last = r.traj.frames.back();
+  const double start = mean_y(first, ParticleKind::intruder), end = mean_y(last, ParticleKind::intruder);
+  const double bed_shift = mean_y(last, ParticleKind::bed) - mean_y(first, ParticleKind::bed);
+  std::printf("intruders: mean height %.4f m -> %.4f m (%.2f d lower) over %.3f s; bed moved %.2f d\n", start,
+              end, (start - end) / d, last.time - first.time, bed_shift / d);
+  EXPECT_LT(end, start - 0.5 * d);
+  EXPECT_LT(std::abs(bed_shift), 0.2 * d);
+}
+
+}  // namespace

@@ -1,0 +1,430 @@
+# dembench's YADE driver (adapters/yade/README.md explains the mapping).
+#
+# The C++ adapter writes a JSON parameter file (the case, the shared state and
+# the protocol already reduced to numbers) and runs this script with it, either
+# under Debian's /usr/bin/python3 importing YADE as a module (no TCP prompt or
+# XMLRPC server is started that way) or, as a fallback, under `yade -x -n`.
+# The script only realises the run; every decision about the physics is made
+# in C++ so that one place (yade_script.cpp) documents it.
+#
+# Output: one HDF5 file with YADE's raw quantities (forces in YADE's sign
+# convention, body data re-indexed to the state's particle rows); the C++
+# converter maps it onto the common trajectory.  Any exception is written with
+# its traceback to the error file named in the parameters, exit status 3.
+import json
+import math
+import os
+import sys
+import time
+import traceback
+
+
+def load_parameters():
+    if len(sys.argv) < 2:
+        raise RuntimeError("usage: yade_driver.py PARAMETERS.json")
+    with open(sys.argv[1]) as f:
+        return json.load(f)
+
+
+def import_yade(params):
+    # Under `yade -x` the module is already loaded; under plain python3 the
+    # Debian package's module folder has to be put on the path first.
+    if "yade" not in sys.modules:
+        sys.path.insert(0, params["yade_module_dir"])
+    import yade  # noqa: F401
+    return yade
+
+
+class H5Appender:
+    """Extendible datasets, appended in row blocks. Rows are buffered and
+    written a few megabytes at a time: one HDF5 resize per frame and dataset
+    costs more than a small simulation step."""
+
+    FLUSH_BYTES = 16 << 20
+
+    def __init__(self, h5file, group):
+        self.group = h5file.require_group(group)
+        self.pending = {}
+        self.pending_bytes = 0
+
+    def append(self, name, array, dtype="f8"):
+        import numpy as np
+        array = np.asarray(array, dtype=dtype)
+        self.pending.setdefault(name, []).append(array)
+        self.pending_bytes += array.nbytes
+        if self.pending_bytes > self.FLUSH_BYTES:
+            self.flush()
+
+    def flush(self):
+        import numpy as np
+        for name, blocks in self.pending.items():
+            array = np.concatenate(blocks, axis=0)
+            if name not in self.group:
+                inner = 1
+                for k in array.shape[1:]:
+                    inner *= k
+                # One frame per chunk for per-particle data, large chunks for
+                # the small rows (contacts, times) that grow many at a time.
+                chunk_rows = 1 if inner >= 1024 else 4096
+                self.group.create_dataset(name, data=array, maxshape=(None,) + array.shape[1:],
+                                          chunks=(chunk_rows,) + array.shape[1:])
+                continue
+            ds = self.group[name]
+            start = ds.shape[0]
+            ds.resize(start + array.shape[0], axis=0)
+            if array.shape[0]:
+                ds[start:] = array
+        self.pending = {}
+        self.pending_bytes = 0
+
+
+class Run:
+    def __init__(self, params, yade):
+        from yade import O
+        self.p = params
+        self.yade = yade
+        self.O = O
+        self.particles = params["particles"]
+        self.n = len(self.particles["kind"])
+        self.body_of = [0] * self.n     # particle row -> YADE body id
+        self.row_of = {}                # YADE body id -> particle row
+        self.top_members = []
+        self.bottom_ids = []
+        self.intruder_ids = []
+        self.flowing_ids = []           # bed + intruders
+        self.clump_id = -1
+        self.loop_seconds = 0.0
+        self.steps = 0
+        self.h5 = None
+        self.contact_count = 0
+        self.frame_count = 0
+
+    # ------------------------------------------------------------------ scene
+    def build(self):
+        from yade import (O, utils, FrictMat, ForceResetter, InsertionSortCollider,
+                          Bo1_Sphere_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
+                          Ip2_FrictMat_FrictMat_MindlinPhys, Law2_ScGeom_MindlinPhys_Mindlin,
+                          NewtonIntegrator)
+        from yade.minieigenHP import Vector3, Matrix3
+        p = self.p
+        self.Vector3 = Vector3
+        if p["periodic"]:
+            O.periodic = True
+            lx, ly, lz = p["cell"]
+            O.cell.hSize = Matrix3(lx, 0, 0, 0, ly, 0, 0, 0, lz)
+        mats = []
+        for m in p["materials"]:
+            mats.append(O.materials.append(FrictMat(
+                young=m["young"], poisson=m["poisson"], density=m["density"],
+                frictionAngle=math.atan(m["friction"]), label=m["name"])))
+        masks = p["masks"]
+        pp = self.particles
+        top_spheres = []
+        top_rows = []
+        for i in range(self.n):
+            kind = pp["kind"][i]
+            pos = Vector3(*pp["position"][i])
+            r = pp["radius"][i]
+            mat = mats[pp["material"][i]]
+            if kind == 3:  # wall_top: one clump, appended below
+                top_spheres.append(utils.sphere(pos, r, material=mat, mask=masks["wall_top"]))
+                top_rows.append(i)
+                continue
+            fixed = kind == 2 or (p["mode"] == "collision" and i in p["fixed_rows"])
+            mask = masks["wall_bottom"] if kind == 2 else masks["flowing"]
+            b = utils.sphere(pos, r, material=mat, fixed=fixed, mask=mask)
+            bid = O.bodies.append(b)
+            body = O.bodies[bid]
+            # The state carries per-particle densities; YADE's material density
+            # only seeds the mass, so set mass and inertia from the state itself.
+            mass = pp["density"][i] * 4.0 / 3.0 * math.pi * r ** 3
+            body.state.mass = mass
+            inertia = 0.4 * mass * r * r
+            body.state.inertia = Vector3(inertia, inertia, inertia)
+            if not fixed:
+                body.state.vel = Vector3(*pp["velocity"][i])
+                body.state.angVel = Vector3(*pp["angular_velocity"][i])
+            self.body_of[i] = bid
+            self.row_of[bid] = i
+            if kind == 2:
+                self.bottom_ids.append(bid)
+            else:
+                self.flowing_ids.append(bid)
+                if kind == 1:
+                    self.intruder_ids.append(bid)
+        if top_spheres:
+            cid, members = O.bodies.appendClumped(top_spheres)
+            self.clump_id = cid
+            self.top_members = list(members)
+            for row, bid in zip(top_rows, members):
+                self.body_of[row] = bid
+                self.row_of[bid] = row
+                r = pp["radius"][row]
+                m = pp["density"][row] * 4.0 / 3.0 * math.pi * r ** 3
+                O.bodies[bid].state.mass = m  # members keep their own mass (SPEC §4 m*)
+            wall = p["top_wall"]
+            clump = O.bodies[cid]
+            clump.state.mass = wall["mass"]
+            clump.state.blockedDOFs = "xzXYZ"
+            clump.state.vel = Vector3(wall["velocity"], 0, 0)
+            clump.state.angVel = Vector3(0, 0, 0)
+
+        collider = InsertionSortCollider([Bo1_Sphere_Aabb()], label="collider",
+                                         avoidSelfInteractionMask=masks["avoid_self"])
+        if p["verlet_distance"] > 0:
+            collider.verletDist = p["verlet_distance"]
+        e = p["restitution"]
+        self.newton = NewtonIntegrator(gravity=(0, 0, 0), damping=0.0, label="newton")
+        O.engines = [
+            ForceResetter(),
+            collider,
+            InteractionLoop([Ig2_Sphere_Sphere_ScGeom()],
+                            [Ip2_FrictMat_FrictMat_MindlinPhys(en=e, es=e)],
+                            [Law2_ScGeom_MindlinPhys_Mindlin()]),
+            self.newton,
+        ]
+        O.dt = p["dt"]
+
+    # --------------------------------------------------------------- loading
+    def set_top_load(self, load):
+        if self.clump_id >= 0:
+            self.O.forces.setPermF(self.clump_id, self.Vector3(0, -load, 0))
+
+    def freeze_top_wall(self):
+        """Constant volume: the gap found at the end of the pre-shear is kept."""
+        if self.clump_id < 0:
+            return
+        clump = self.O.bodies[self.clump_id]
+        clump.state.blockedDOFs = "xyzXYZ"
+        clump.state.vel = self.Vector3(self.p["top_wall"]["velocity"], 0, 0)
+        self.O.forces.setPermF(self.clump_id, self.Vector3(0, 0, 0))
+
+    def set_gravity(self, on):
+        g = self.p["gravity"]
+        ids = self.intruder_ids if g["mode"] == "modified" else self.flowing_ids
+        for bid in ids:
+            f = -self.O.bodies[bid].state.mass * g["g"] if on else 0.0
+            self.O.forces.setPermF(bid, self.Vector3(0, f, 0))
+
+    # ---------------------------------------------------------------- output
+    def open_output(self):
+        import h5py
+        path = self.p["output"]["path"]
+        self.h5 = h5py.File(path + ".partial", "w")
+        self.frames = H5Appender(self.h5, "frames")
+        self.contacts = H5Appender(self.h5, "contacts")
+        self.walls = H5Appender(self.h5, "walls")
+        self.contacts.append("offset", [0], dtype="i8")
+
+    def wrap(self, pos):
+        # x and z wrap into [0, L); y is left alone because the tall cell is
+        # periodic in y too and folding it would move the bed.
+        if not self.p["periodic"]:
+            return pos
+        lx, _, lz = self.p["cell"]
+        return (pos[0] - lx * math.floor(pos[0] / lx), pos[1], pos[2] - lz * math.floor(pos[2] / lz))
+
+    def write_frame(self, t):
+        import numpy as np
+        B = self.O.bodies
+        pos = np.empty((self.n, 3))
+        vel = np.empty((self.n, 3))
+        ang = np.empty((self.n, 3))
+        for row in range(self.n):
+            s = B[self.body_of[row]].state
+            p = s.pos
+            pos[row] = self.wrap((p[0], p[1], p[2]))
+            v = s.vel
+            vel[row] = (v[0], v[1], v[2])
+            w = s.angVel
+            ang[row] = (w[0], w[1], w[2])
+        self.frames.append("time", [t])
+        self.frames.append("position", pos[None])
+        self.frames.append("velocity", vel[None])
+        self.frames.append("angular_velocity", ang[None])
+        pairs, depth, fn, fs = [], [], [], []
+        if self.p["output"]["contacts"]:
+            rows = self.row_of
+            for i in self.O.interactions:
+                if not i.isReal:
+                    continue
+                d = i.geom.penetrationDepth
+                if d <= 0:
+                    continue
+                pairs.append((rows[i.id1], rows[i.id2]))
+                depth.append(d)
+                n = i.phys.normalForce
+                s = i.phys.shearForce
+                fn.append((n[0], n[1], n[2]))
+                fs.append((s[0], s[1], s[2]))
+        c = len(pairs)
+        self.contacts.append("id_pair", np.asarray(pairs, dtype="i8").reshape(c, 2), dtype="i8")
+        self.contacts.append("penetration_depth", np.asarray(depth).reshape(c))
+        self.contacts.append("normal_force", np.asarray(fn).reshape(c, 3))
+        self.contacts.append("shear_force", np.asarray(fs).reshape(c, 3))
+        self.contact_count += c
+        self.contacts.append("offset", [self.contact_count], dtype="i8")
+        self.frame_count += 1
+
+    def write_walls(self, t):
+        V = self.Vector3
+        f = self.O.forces
+        top = V(0, 0, 0)
+        for bid in self.top_members:
+            top += f.f(bid, sync=True)
+        bottom = V(0, 0, 0)
+        for bid in self.bottom_ids:
+            bottom += f.f(bid, sync=True)
+        centre = [0.0, 0.0, 0.0]
+        if self.top_members:
+            for bid in self.top_members:
+                p = self.O.bodies[bid].state.pos
+                centre[0] += p[0]
+                centre[1] += p[1]
+                centre[2] += p[2]
+            centre = [c / len(self.top_members) for c in centre]
+        self.walls.append("time", [t])
+        self.walls.append("top_position", [centre])
+        self.walls.append("top_force", [[top[0], top[1], top[2]]])
+        self.walls.append("bottom_force", [[bottom[0], bottom[1], bottom[2]]])
+
+    # ------------------------------------------------------------------- run
+    def advance(self, n):
+        # O.step() in a loop rather than O.run(n, True): the latter waits for
+        # its worker thread by polling, about 40 ms per call on this machine,
+        # while O.step() costs a few microseconds.
+        step = self.O.step
+        t0 = time.perf_counter()
+        for _ in range(n):
+            step()
+        self.loop_seconds += time.perf_counter() - t0
+        self.steps += n
+
+    def check_finite(self):
+        for bid in self.flowing_ids:
+            p = self.O.bodies[bid].state.pos
+            if not (math.isfinite(p[0]) and math.isfinite(p[1]) and math.isfinite(p[2])):
+                raise RuntimeError("blow-up: body %d (particle row %d) has a non-finite position "
+                                   "at step %d" % (bid, self.row_of[bid], self.steps))
+
+    def stop_reached(self, stage):
+        stop = stage.get("stop_intruder_height", 0.0)
+        if stop <= 0 or not self.intruder_ids:
+            return False
+        lowest = min(self.O.bodies[b].state.pos[1] for b in self.intruder_ids)
+        return lowest < stop
+
+    def progress(self, stage, t):
+        path = self.p.get("progress_path")
+        now = time.perf_counter()
+        if not path or now - getattr(self, "last_progress", -1e9) < 1.0:
+            return
+        self.last_progress = now
+        with open(path + ".tmp", "w") as f:
+            json.dump({"stage": stage["name"], "time": t, "steps": self.steps,
+                       "loop_seconds": self.loop_seconds}, f)
+        os.replace(path + ".tmp", path)
+
+    def execute(self):
+        p = self.p
+        out = p["output"]
+        writing = out["write"]
+        if writing:
+            self.open_output()
+        frame_every = out["frame_every"]
+        wall_every = out["wall_every"]
+        has_walls = bool(self.top_members or self.bottom_ids)
+        budget = p["max_steps"] if p["max_steps"] > 0 else None
+        t = 0.0
+        dt = p["dt"]
+        if writing and out.get("initial_frame"):
+            self.write_frame(t)
+        for stage in p["stages"]:
+            if budget is not None and budget <= 0:
+                break
+            total = stage["steps"]
+            if budget is not None:
+                total = min(total, budget)
+                budget -= total
+            done = 0
+            if self.steps == 0 and total > 0 and p["mode"] == "shear":
+                # setPermF aborts until YADE's force container has seen one
+                # step (and a step with dt = 0 trips the periodic collider's
+                # bound check), so the run's first step goes without the
+                # permanent forces.
+                self.advance(1)
+                done = 1
+                t += dt
+            # Output intervals count from the start of the stage that writes
+            # (production), as reference_dem does; the loop timing counts
+            # the stepping alone, never the output.
+            self.set_gravity(stage["gravity"])
+            if stage.get("top_load") is not None:
+                self.set_top_load(stage["top_load"])
+            if stage.get("freeze_top_wall"):
+                self.freeze_top_wall()
+            output = writing and stage.get("output", True)
+            chunk = math.gcd(frame_every, wall_every) if output else 0
+            if chunk <= 0:
+                chunk = max(1, min(total, p.get("progress_every", total) or total))
+            while done < total:
+                n = min(chunk, total - done)
+                self.advance(n)
+                done += n
+                t += n * dt
+                self.check_finite()
+                if output:
+                    if wall_every and done % wall_every == 0 and has_walls:
+                        self.write_walls(t)
+                    if frame_every and done % frame_every == 0:
+                        self.write_frame(t)
+                self.progress(stage, t)
+                if self.stop_reached(stage):
+                    break
+            if output and not frame_every:
+                self.write_frame(t)
+            if self.stop_reached(stage):
+                break
+
+    def finish(self, startup_seconds):
+        summary = {
+            "yade_version": str(self.yade.config.version),
+            "threads": int(self.O.numThreads),
+            "steps": self.steps,
+            "dt": self.p["dt"],
+            "loop_seconds": self.loop_seconds,
+            "startup_seconds": startup_seconds,
+            "bodies": len(self.O.bodies),
+        }
+        if self.h5 is not None:
+            for appender in (self.frames, self.contacts, self.walls):
+                appender.flush()
+            for k, v in summary.items():
+                self.h5.attrs[k] = v
+            self.h5.close()
+            os.replace(self.p["output"]["path"] + ".partial", self.p["output"]["path"])
+        with open(self.p["summary_path"] + ".tmp", "w") as f:
+            json.dump(summary, f)
+        os.replace(self.p["summary_path"] + ".tmp", self.p["summary_path"])
+
+
+def main():
+    t_start = time.perf_counter()
+    params = load_parameters()
+    try:
+        yade = import_yade(params)
+        run = Run(params, yade)
+        run.build()
+        startup = time.perf_counter() - t_start
+        run.execute()
+        run.finish(startup)
+    except BaseException:
+        text = traceback.format_exc()
+        sys.stderr.write(text)
+        with open(params["error_path"], "w") as f:
+            f.write(text)
+        sys.stderr.flush()
+        os._exit(3)
+
+
+main()

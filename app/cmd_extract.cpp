@@ -1,0 +1,64 @@
+// dembench extract TRAJ.h5 [-o OBS.json]: the observables of one run (SPEC §7).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "dembench/trajectory.hpp"
+#include "dembench/validation/observables.hpp"
+
+namespace dembench::cli {
+
+namespace {
+struct ExtractArgs {
+  std::string trajectory;
+  std::string output;
+  double t_start = -1.0;
+  double t_end = -1.0;
+  bool no_stationarity = false;
+  bool quiet = false;
+  validation::ExtractOptions options;
+};
+}  // namespace
+
+void register_extract(CLI::App& app) {
+  auto args = std::make_shared<ExtractArgs>();
+  auto* cmd = app.add_subcommand(
+      "extract", "Measure one run's observables, each with its uncertainty, from a common "
+                 "trajectory; writes OBS.json (default: TRAJ with extension .obs.json).");
+  cmd->add_option("trajectory", args->trajectory, "Trajectory file (HDF5, SPEC §6)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "Observables JSON to write");
+  cmd->add_option("--wall-exclusion", args->options.wall_exclusion_d,
+                  "Diameters excluded next to each wall")
+      ->capture_default_str();
+  cmd->add_option("--bin-width", args->options.bin_width_d,
+                  "Velocity-profile bin width, in diameters")
+      ->capture_default_str();
+  cmd->add_option("--t-start", args->t_start,
+                  "Start of the window in s (default: end of the pre-shear stage)");
+  cmd->add_option("--t-end", args->t_end, "End of the window in s (default: end of the run)");
+  cmd->add_flag("--no-stationarity", args->no_stationarity,
+                "Keep the whole production stage (no stationarity test)");
+  cmd->add_flag("-q,--quiet", args->quiet, "Do not print the table");
+  cmd->callback([args] {
+    validation::ExtractOptions opt = args->options;
+    if (args->t_start >= 0.0) opt.t_start = args->t_start;
+    if (args->t_end >= 0.0) opt.t_end = args->t_end;
+    opt.stationarity_test = !args->no_stationarity;
+    const std::filesystem::path in = args->trajectory;
+    const Trajectory t = read_trajectory(in);
+    validation::RunInfo info = validation::run_info(t);
+    info.source = in.string();
+    const validation::Observables o = validation::extract(t, info, opt);
+    std::filesystem::path out = args->output;
+    if (out.empty()) out = std::filesystem::path(in).replace_extension(".obs.json");
+    validation::write_observables(out, o);
+    if (!args->quiet) std::cout << validation::format_table(o);
+    std::cout << fmt::format("wrote {}\n", out.string());
+  });
+}
+
+}  // namespace dembench::cli

@@ -1,0 +1,85 @@
+// dembench run CASE --engine NAME [--state STATE.h5] -o TRAJ.h5: one run on
+// one engine, written in the common trajectory format.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "dembench/case.hpp"
+#include "dembench/engine.hpp"
+#include "dembench/error.hpp"
+#include "dembench/reference_prepare.hpp"
+#include "dembench/trajectory.hpp"
+#include "progress_line.hpp"
+
+namespace dembench::cli {
+
+namespace {
+struct RunArgs {
+  std::string case_file;
+  std::string engine;
+  std::string state;
+  std::string output;
+  std::string work_dir;
+  int threads = 1;
+  int ranks = 1;
+  int timeout = 0;
+};
+
+void run_command(const RunArgs& a) {
+  const Case c = load_case(a.case_file);
+  auto engine = make_engine(a.engine);
+  const Availability av = engine->probe();
+  if (!av.found) throw EngineError(fmt::format("Engine '{}' is not available: {}", a.engine, av.reason));
+  ProgressLine line;
+  State state;
+  if (c.kind == CaseKind::collision) {
+    state = make_collision_state(c);
+  } else if (!a.state.empty()) {
+    state = read_state(a.state);
+    if (!state.header.case_sha256.empty() && state.header.case_sha256 != c.sha256())
+      std::cerr << fmt::format("dembench: note: state {} was prepared from case '{}', a different file "
+                               "from {}.\n", a.state, state.header.case_name, a.case_file);
+  } else {
+    fmt::print(stderr, "No --state given: preparing the shared initial state with reference_dem.\n");
+    state = prepare_shear_state(c, [&line](const Progress& p) { line(p); }, a.threads);
+    line.finish();
+  }
+  RunOptions o;
+  o.threads = a.threads;
+  o.ranks = a.ranks;
+  o.timeout = std::chrono::seconds(a.timeout);
+  o.work_dir = a.work_dir.empty() ? std::filesystem::path(a.output).replace_extension(".work")
+                                  : std::filesystem::path(a.work_dir);
+  o.progress = [&line](const Progress& p) { line(p); };
+  const RunResult r = engine->run(c, state, a.output, o);
+  line.finish();
+  const double rate = r.timing.loop_seconds > 0
+                          ? static_cast<double>(r.timing.steps) *
+                                static_cast<double>(state.particles.size()) / r.timing.loop_seconds
+                          : 0.0;
+  fmt::print("{}: {} steps of {:.4g} s on {} ({} thread(s), {} rank(s)); loop {:.2f} s, "
+             "{:.3g} particle-steps/s\n",
+             a.output, r.timing.steps, r.timing.dt, engine->name(), r.timing.threads,
+             r.timing.ranks, r.timing.loop_seconds, rate);
+}
+}  // namespace
+
+void register_run(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run one case on one engine and write the common trajectory.");
+  cmd->add_option("case", args->case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--engine", args->engine, "Engine name (see 'dembench engines')")->required();
+  cmd->add_option("--state", args->state, "Shared initial state (from 'dembench prepare')")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "Trajectory file to write (HDF5)")->required();
+  cmd->add_option("--threads", args->threads, "Threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--ranks", args->ranks, "MPI ranks (engines that use MPI)")->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", args->timeout, "Give up after this many seconds (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--work-dir", args->work_dir, "Engine work folder (decks, logs); default OUTPUT.work");
+  cmd->callback([args] { run_command(*args); });
+}
+
+}  // namespace dembench::cli

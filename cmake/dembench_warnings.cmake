@@ -1,0 +1,28 @@
+# One place for the warning policy: every target of the project calls
+# dembench_set_warnings(target) so CI's -Werror applies uniformly.
+function(dembench_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                         -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+                         -Woverloaded-virtual -Wnull-dereference -Wformat=2)
+  if(DEMBENCH_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# Tests are labelled unit, engine or physics (see README); this keeps the
+# labelling in one place.
+function(dembench_add_test target label)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${target} ${ARG_SOURCES})
+  dembench_set_warnings(${target})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    DEMBENCH_SOURCE_DIR="${DEMBENCH_SOURCE_DIR}"
+    DEMBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${target}
+    PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,41 @@
+# dembench::common — the suite's shared types: errors, case files, the
+# trajectory format, the Engine interface and process launching.
+add_library(dembench_common
+  src/error.cpp
+  src/case_math.cpp
+  src/case_reader.cpp
+  src/case_parse.cpp
+  src/case_validate.cpp
+  src/case_derived.cpp
+  src/campaign.cpp
+  src/sha256.cpp
+  src/hdf5_util.cpp
+  src/trajectory_types.cpp
+  src/trajectory_writer.cpp
+  src/trajectory_reader.cpp
+  src/collision_state.cpp
+  src/subprocess.cpp
+  src/external_probe.cpp
+)
+add_library(dembench::common ALIAS dembench_common)
+target_include_directories(dembench_common PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(dembench_common SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(dembench_common
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto ${HDF5_C_LIBRARIES})
+target_compile_definitions(dembench_common PRIVATE ${HDF5_DEFINITIONS})
+dembench_set_warnings(dembench_common)
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(common_tests unit
+    SOURCES
+      tests/test_case_files.cpp
+      tests/test_case_invalid.cpp
+      tests/test_case_derived.cpp
+      tests/test_campaign.cpp
+      tests/test_trajectory.cpp
+      tests/test_subprocess.cpp
+    LIBS dembench::common ${HDF5_C_LIBRARIES})
+  target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+endif()

@@ -1,0 +1,34 @@
+#pragma once
+// Campaign files (cases/SCHEMA.md, "Campaigns"): a base case plus sweeps,
+// each sweep the full product of its listed keys. Expansion produces real
+// Case values whose source_text is the base with overrides applied, so each
+// job's case hash identifies exactly what it runs.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dembench/case.hpp"
+
+namespace dembench {
+
+struct CampaignJob {
+  std::string name;     // unique, filesystem-safe: "<sweep>-<index>-<summary>"
+  std::string sweep;
+  std::vector<std::pair<std::string, std::string>> overrides;  // dotted key -> value as TOML
+  Case spec;
+};
+
+struct Campaign {
+  std::string name;
+  std::string description;
+  std::filesystem::path source_path;
+  std::filesystem::path base_case;
+  std::vector<CampaignJob> jobs;
+};
+
+Campaign load_campaign(const std::filesystem::path& file);  // throws CaseError
+
+// True when the TOML file is a campaign (has a [campaign] table).
+bool is_campaign_file(const std::filesystem::path& file);
+
+}  // namespace dembench

@@ -1,0 +1,78 @@
+#pragma once
+// The one interface every engine implements (OpenMM-style: reference_dem and
+// every external engine behind the same calls, one test suite against each).
+// Implementations are registered by name in adapters/registry.cpp.
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dembench/case.hpp"
+#include "dembench/trajectory.hpp"
+
+namespace dembench {
+
+struct Availability {
+  bool found = false;
+  std::string version;              // read from the engine itself
+  std::filesystem::path executable; // empty for in-process engines
+  std::string reason;               // why not found / not runnable
+  std::string debian_package;       // which package provides it
+  bool runnable = false;            // adapter implemented in this build
+};
+
+// Progress of a running engine, for progress lines and campaign displays.
+struct Progress {
+  std::string stage;          // "compaction", "pre-shear", "production", ...
+  double sim_time = 0.0;      // s
+  double sim_time_end = 0.0;  // s, 0 if unknown
+  double steps_per_second = 0.0;
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+struct RunOptions {
+  int threads = 1;
+  int ranks = 1;                             // MPI ranks (LIGGGHTS)
+  std::chrono::seconds timeout{0};           // 0: none
+  std::filesystem::path work_dir;            // engine's own folder (decks, logs, dumps)
+  bool write_output = true;                  // false for benchmarks: loop timing only
+  long long max_steps = 0;                   // >0: stop after this many steps (benchmarks)
+  ProgressCallback progress;                 // may be empty
+};
+
+struct RunResult {
+  std::filesystem::path trajectory;  // the written common-format file
+  Timing timing;
+  std::filesystem::path log;         // engine log, if any
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  [[nodiscard]] virtual Availability probe() const = 0;
+  // Runs `c` from `state` (the shared initial state for shear cases; the
+  // two-body state of make_collision_state() for collision cases) and writes
+  // the common trajectory to `out`. Throws EngineError on failure.
+  virtual RunResult run(const Case& c, const State& state, const std::filesystem::path& out,
+                        const RunOptions& options) = 0;
+};
+
+using EngineFactory = std::function<std::unique_ptr<Engine>()>;
+
+struct EngineInfo {
+  std::string name;
+  std::string description;
+  EngineFactory factory;
+};
+
+// All registered engines, in the order they are listed.
+const std::vector<EngineInfo>& engine_registry();
+std::unique_ptr<Engine> make_engine(const std::string& name);  // EngineError if unknown
+
+// Two-body state for a collision case (bodies touching at `gap`, along x).
+State make_collision_state(const Case& c);
+
+}  // namespace dembench

@@ -1,0 +1,87 @@
+// Checks that need more than one key: referenced materials, geometry that
+// can hold the case, and a time step inside the stability bound.
+#include "case_validate.hpp"
+
+#include <fmt/format.h>
+
+namespace dembench::detail {
+
+namespace {
+
+void check_material(const Case& c, ParseContext& ctx, const std::string& key, const std::string& name) {
+  if (c.materials.count(name) != 0) return;
+  std::set<std::string> names;
+  for (const auto& [n, m] : c.materials) names.insert(n);
+  const auto s = closest(name, names);
+  ctx.add(ctx.line_of(key), key,
+          s.empty() ? fmt::format("names material '{}', which no [materials.*] table defines.", name)
+                    : fmt::format("names material '{}', which no [materials.*] table defines; did you mean '{}'?", name, s));
+}
+
+void validate_shear(const Case& c, ParseContext& ctx) {
+  const auto& sc = c.shear;
+  check_material(c, ctx, "particles.bed", sc.particles.bed_material);
+  check_material(c, ctx, "particles.intruder", sc.particles.intruder_material);
+  check_material(c, ctx, "particles.wall", sc.particles.wall_material);
+  if (!ctx.issues.empty()) return;
+  const double d = sc.geometry.diameter;
+  if (sc.geometry.box_x < 3.0 * d)
+    ctx.add(ctx.line_of("geometry.box_x_d"), "geometry.box_x_d",
+            fmt::format("the box is {:.3g} d long in x; at least 3 d are needed for periodic contacts to make sense.", sc.geometry.box_x / d));
+  if (sc.geometry.box_z < 3.0 * d)
+    ctx.add(ctx.line_of("geometry.box_z_d"), "geometry.box_z_d",
+            fmt::format("the box is {:.3g} d wide in z; at least 3 d are needed for periodic contacts to make sense.", sc.geometry.box_z / d));
+  // The intruders sit in the upper fraction of the bed, below the clearance:
+  // that band must be at least one diameter deep and hold them all.
+  const auto& p = sc.particles;
+  const double band = p.intruder_region_fraction * sc.geometry.bed_height - p.intruder_top_clearance;
+  const double band_capacity = band > 0 ? 0.5 * band * sc.geometry.box_x * sc.geometry.box_z / (d * d * d) : 0.0;
+  if (p.intruder_count > 0 && (band < d || band_capacity < p.intruder_count))
+    ctx.add(ctx.line_of("geometry.bed_height_d"), "geometry.bed_height_d",
+            fmt::format("the bed is too shallow for {} intruders: the upper {:.3g} of a {:.3g} d bed, less the {:.3g} d "
+                        "top clearance, leaves {:.3g} d for them (at least 1 d, with room for all of them, is needed).",
+                        p.intruder_count, p.intruder_region_fraction, sc.geometry.bed_height / d,
+                        p.intruder_top_clearance / d, band / d));
+  if (sc.geometry.bed_height < 3.0 * d)
+    ctx.add(ctx.line_of("geometry.bed_height_d"), "geometry.bed_height_d",
+            "the bed must be at least 3 d deep to have a central region.");
+  if (sc.geometry.fin_spacing > 0 && sc.geometry.fin_spacing > sc.geometry.box_x)
+    ctx.add(ctx.line_of("geometry.fin_spacing_d"), "geometry.fin_spacing_d",
+            "the fin spacing is longer than the box, so there would be no fin; use 0 to disable fins.");
+  if (!ctx.issues.empty()) return;
+  const auto dq = derive(c);
+  if (sc.time.dt > 0 && sc.time.dt > dq.dt_stability_bound)
+    ctx.add(ctx.line_of("time.dt"), "time.dt",
+            fmt::format("dt = {:.4g} s is above the stability bound 0.2 x Rayleigh time = {:.4g} s.",
+                        sc.time.dt, dq.dt_stability_bound));
+  if (sc.protocol.preshear_strain >= sc.protocol.max_strain)
+    ctx.add(ctx.line_of("protocol.preshear_strain"), "protocol.preshear_strain",
+            "the pre-shear strain must be smaller than max_strain, or there is no production window.");
+}
+
+void validate_collision(const Case& c, ParseContext& ctx) {
+  const auto& col = c.collision;
+  check_material(c, ctx, "collision.a.material", col.a.material);
+  check_material(c, ctx, col.b_is_wall ? "collision.wall.material" : "collision.b.material", col.b.material);
+  if (!ctx.issues.empty()) return;
+  const Eigen::Vector3d rel = col.a.velocity - (col.b_is_wall ? Eigen::Vector3d::Zero() : col.b.velocity);
+  if (rel.x() <= 0.0)
+    ctx.add(ctx.line_of("collision.a.velocity") != 0 ? ctx.line_of("collision.a.velocity") : ctx.line_of("collision.a.speed"),
+            "collision.a.velocity",
+            "body a must approach body b (a positive relative velocity along +x), or they never collide.");
+  if (!ctx.issues.empty()) return;
+  const auto dq = derive(c);
+  if (col.dt > 0 && col.dt > dq.dt_stability_bound)
+    ctx.add(ctx.line_of("collision.dt"), "collision.dt",
+            fmt::format("dt = {:.4g} s is above the stability bound 0.2 x Rayleigh time = {:.4g} s.",
+                        col.dt, dq.dt_stability_bound));
+}
+
+}  // namespace
+
+void validate_case(const Case& c, ParseContext& ctx) {
+  if (c.kind == CaseKind::shear) validate_shear(c, ctx);
+  else validate_collision(c, ctx);
+}
+
+}  // namespace dembench::detail

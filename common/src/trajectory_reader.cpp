@@ -1,0 +1,288 @@
+// Reader of the common trajectory. Everything is validated when the file is
+// opened (schema, version, every dataset's presence and shape), so the
+// extractor can trust what it gets and a bad file fails with one clear message.
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "dembench/error.hpp"
+#include "dembench/trajectory.hpp"
+#include "hdf5_util.hpp"
+
+namespace dembench {
+
+struct TrajectoryReader::Impl {
+  std::filesystem::path path;
+  h5::Where where;
+  h5::Handle file;
+  TrajectoryHeader header;
+  Box box;
+  ParticleTable particles;
+  std::size_t frames = 0;
+  std::vector<long long> offsets;
+  std::size_t wall_samples = 0;
+};
+
+namespace {
+
+void expect_shape(const h5::Where& w, const char* path, const std::vector<hsize_t>& dims,
+                  const std::vector<long long>& expected) {
+  // expected: -1 means "any length" for that dimension
+  bool ok = dims.size() == expected.size();
+  for (std::size_t i = 0; ok && i < dims.size(); ++i)
+    ok = expected[i] < 0 || dims[i] == static_cast<hsize_t>(expected[i]);
+  if (!ok) {
+    std::string got, want;
+    for (auto d : dims) got += fmt::format("{}{}", got.empty() ? "" : "x", d);
+    for (auto d : expected) want += fmt::format("{}{}", want.empty() ? "" : "x", d < 0 ? std::string("*") : std::to_string(d));
+    w.fail(fmt::format("dataset '{}'", path), fmt::format("has shape {} where {} is required", got.empty() ? "scalar" : got, want));
+  }
+}
+
+}  // namespace
+
+TrajectoryReader::TrajectoryReader(const std::filesystem::path& path)
+    : impl_(std::make_unique<Impl>()) {
+  h5::silence_errors();
+  auto& m = *impl_;
+  m.path = path;
+  m.where.file = path.string();
+  const auto& w = m.where;
+  if (!std::filesystem::exists(path)) {
+    std::filesystem::path partial = path;
+    partial += ".partial";
+    if (std::filesystem::exists(partial))
+      throw SchemaError(fmt::format("{}: no such file; only {} exists, the remains of a run that "
+                                    "did not finish.",
+                                    path.string(), partial.string()));
+    throw SchemaError(fmt::format("{}: no such file.", path.string()));
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw SchemaError(fmt::format("{}: not a readable HDF5 file (truncated, or not HDF5 at all).",
+                                  path.string()));
+  m.file = h5::Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!m.file.valid())
+    throw SchemaError(fmt::format("{}: the HDF5 file could not be opened (truncated?).", path.string()));
+  const hid_t root = m.file.get();
+  const std::string root_name = "the root group";
+  const auto schema = h5::read_attr_string(root, "schema", w, root_name);
+  if (schema != kTrajectorySchemaName)
+    throw SchemaError(fmt::format("{}: schema is '{}', not '{}'.", path.string(), schema,
+                                  kTrajectorySchemaName));
+  const auto version = h5::read_attr_ints(root, "schema_version", w, root_name);
+  if (version.size() != 2 || version[0] != kTrajectorySchemaVersion[0] ||
+      version[1] > kTrajectorySchemaVersion[1])
+    throw SchemaError(fmt::format(
+        "{}: schema_version {} is not one this reader knows (it reads {}.0 to {}.{}).",
+        path.string(),
+        version.size() == 2 ? fmt::format("{}.{}", version[0], version[1]) : std::string("(malformed)"),
+        kTrajectorySchemaVersion[0], kTrajectorySchemaVersion[0], kTrajectorySchemaVersion[1]));
+  m.header.engine = h5::read_attr_string(root, "engine", w, root_name);
+  m.header.engine_version = h5::read_attr_string(root, "engine_version", w, root_name);
+  m.header.case_name = h5::read_attr_string(root, "case_name", w, root_name);
+  m.header.case_sha256 = h5::read_attr_string(root, "case_sha256", w, root_name);
+  m.header.created_utc = h5::read_attr_string(root, "created_utc", w, root_name);
+  const auto units = h5::read_attr_string(root, "units", w, root_name);
+  if (units != "SI") w.fail(root_name, fmt::format("declares units '{}', not 'SI'", units));
+  {
+    if (!h5::exists(root, "case")) w.fail("dataset '/case'", "is missing");
+    h5::Handle ds(H5Dopen2(root, "case", H5P_DEFAULT), H5Dclose);
+    h5::Handle type(H5Dget_type(ds.get()), H5Tclose);
+    if (H5Tget_class(type.get()) != H5T_STRING) w.fail("dataset '/case'", "is not a string");
+    std::string text(H5Tget_size(type.get()), '\0');
+    if (H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+      w.fail("dataset '/case'", "could not be read");
+    text.resize(std::char_traits<char>::length(text.c_str()));
+    m.header.case_text = std::move(text);
+  }
+  {
+    auto g = h5::open_group(root, "box", w);
+    m.box.lx = h5::read_attr_double(g.get(), "Lx", w, "group '/box'");
+    m.box.lz = h5::read_attr_double(g.get(), "Lz", w, "group '/box'");
+    const auto periodic = h5::read_attr_ints(g.get(), "periodic", w, "group '/box'");
+    if (periodic.size() != 3) w.fail("group '/box'", "has a 'periodic' attribute that is not 3 flags");
+    m.box.periodic_x = periodic[0] != 0;
+    m.box.periodic_z = periodic[2] != 0;
+    m.box.y_min = h5::read_attr_double(g.get(), "y_min", w, "group '/box'");
+    m.box.y_max = h5::read_attr_double(g.get(), "y_max", w, "group '/box'");
+  }
+  {
+    auto g = h5::open_group(root, "particles", w);
+    const auto dims = h5::dims_of(root, "particles/id", w);
+    expect_shape(w, "/particles/id", dims, {-1});
+    const auto n = static_cast<long long>(dims[0]);
+    for (const char* name : {"particles/kind", "particles/radius", "particles/density", "particles/material"})
+      expect_shape(w, name, h5::dims_of(root, name, w), {n});
+    auto& p = m.particles;
+    const auto un = static_cast<std::size_t>(n);
+    p.id.resize(un);
+    p.radius.resize(un);
+    p.density.resize(un);
+    p.material.resize(un);
+    std::vector<signed char> kind(un);
+    h5::read_rows(root, "particles/id", H5T_NATIVE_INT64, p.id.data(), 0, un, w);
+    h5::read_rows(root, "particles/kind", H5T_NATIVE_SCHAR, kind.data(), 0, un, w);
+    h5::read_rows(root, "particles/radius", H5T_NATIVE_DOUBLE, p.radius.data(), 0, un, w);
+    h5::read_rows(root, "particles/density", H5T_NATIVE_DOUBLE, p.density.data(), 0, un, w);
+    h5::read_rows(root, "particles/material", H5T_NATIVE_INT32, p.material.data(), 0, un, w);
+    p.kind.resize(un);
+    for (std::size_t i = 0; i < un; ++i) {
+      if (kind[i] < 0 || kind[i] > 3)
+        w.fail("dataset '/particles/kind'", fmt::format("holds {} at row {}, not a known kind (0-3)", int{kind[i]}, i));
+      p.kind[i] = static_cast<ParticleKind>(kind[i]);
+    }
+    p.material_names = h5::read_attr_strings(g.get(), "material_names", w, "group '/particles'");
+    for (std::size_t i = 0; i < un; ++i)
+      if (p.material[i] < 0 || static_cast<std::size_t>(p.material[i]) >= p.material_names.size())
+        w.fail("dataset '/particles/material'", fmt::format("holds index {} at row {}, beyond the {} material names", p.material[i], i, p.material_names.size()));
+  }
+  const auto n = static_cast<long long>(m.particles.size());
+  {
+    h5::open_group(root, "frames", w);
+    const auto tdims = h5::dims_of(root, "frames/time", w);
+    expect_shape(w, "/frames/time", tdims, {-1});
+    const auto f = static_cast<long long>(tdims[0]);
+    m.frames = static_cast<std::size_t>(f);
+    for (const char* name : {"frames/position", "frames/velocity", "frames/angular_velocity"})
+      expect_shape(w, name, h5::dims_of(root, name, w), {f, n, 3});
+  }
+  {
+    h5::open_group(root, "contacts", w);
+    expect_shape(w, "/contacts/offset", h5::dims_of(root, "contacts/offset", w),
+                 {static_cast<long long>(m.frames) + 1});
+    const auto cdims = h5::dims_of(root, "contacts/pair", w);
+    expect_shape(w, "/contacts/pair", cdims, {-1, 2});
+    const auto c = static_cast<long long>(cdims[0]);
+    expect_shape(w, "/contacts/overlap", h5::dims_of(root, "contacts/overlap", w), {c});
+    expect_shape(w, "/contacts/force_normal", h5::dims_of(root, "contacts/force_normal", w), {c, 3});
+    expect_shape(w, "/contacts/force_tangential", h5::dims_of(root, "contacts/force_tangential", w), {c, 3});
+    m.offsets.resize(m.frames + 1);
+    h5::read_rows(root, "contacts/offset", H5T_NATIVE_LLONG, m.offsets.data(), 0, m.frames + 1, w);
+    if (m.offsets.front() != 0 || m.offsets.back() != c)
+      w.fail("dataset '/contacts/offset'", fmt::format("runs from {} to {}, not from 0 to the {} contacts stored", m.offsets.front(), m.offsets.back(), c));
+    for (std::size_t i = 1; i < m.offsets.size(); ++i)
+      if (m.offsets[i] < m.offsets[i - 1])
+        w.fail("dataset '/contacts/offset'", fmt::format("decreases at frame {}", i - 1));
+  }
+  {
+    h5::open_group(root, "walls", w);
+    const auto tdims = h5::dims_of(root, "walls/time", w);
+    expect_shape(w, "/walls/time", tdims, {-1});
+    const auto t = static_cast<long long>(tdims[0]);
+    m.wall_samples = static_cast<std::size_t>(t);
+    for (const char* name : {"walls/top_position", "walls/top_force", "walls/bottom_force"})
+      expect_shape(w, name, h5::dims_of(root, name, w), {t, 3});
+  }
+  h5::open_group(root, "timing", w);
+}
+
+TrajectoryReader::~TrajectoryReader() = default;
+
+const TrajectoryHeader& TrajectoryReader::header() const { return impl_->header; }
+const Box& TrajectoryReader::box() const { return impl_->box; }
+const ParticleTable& TrajectoryReader::particles() const { return impl_->particles; }
+std::size_t TrajectoryReader::frame_count() const { return impl_->frames; }
+
+std::vector<double> TrajectoryReader::frame_times() const {
+  std::vector<double> t(impl_->frames);
+  h5::read_rows(impl_->file.get(), "frames/time", H5T_NATIVE_DOUBLE, t.data(), 0, t.size(),
+                impl_->where);
+  return t;
+}
+
+Frame TrajectoryReader::frame(std::size_t i) const {
+  const auto& m = *impl_;
+  if (i >= m.frames)
+    throw SchemaError(fmt::format("{}: frame {} requested, the file has {}.", m.path.string(), i, m.frames));
+  Frame f;
+  const auto n = m.particles.size();
+  f.position.resize(n);
+  f.velocity.resize(n);
+  f.angular_velocity.resize(n);
+  h5::read_rows(m.file.get(), "frames/time", H5T_NATIVE_DOUBLE, &f.time, i, 1, m.where);
+  h5::read_rows(m.file.get(), "frames/position", H5T_NATIVE_DOUBLE, f.position.data(), i, 1, m.where);
+  h5::read_rows(m.file.get(), "frames/velocity", H5T_NATIVE_DOUBLE, f.velocity.data(), i, 1, m.where);
+  h5::read_rows(m.file.get(), "frames/angular_velocity", H5T_NATIVE_DOUBLE,
+                f.angular_velocity.data(), i, 1, m.where);
+  return f;
+}
+
+ContactList TrajectoryReader::contacts(std::size_t i) const {
+  const auto& m = *impl_;
+  if (i >= m.frames)
+    throw SchemaError(fmt::format("{}: contacts of frame {} requested, the file has {} frames.", m.path.string(), i, m.frames));
+  const auto first = static_cast<hsize_t>(m.offsets[i]);
+  const auto count = static_cast<hsize_t>(m.offsets[i + 1] - m.offsets[i]);
+  ContactList c;
+  c.pair.resize(count);
+  c.overlap.resize(count);
+  c.force_normal.resize(count);
+  c.force_tangential.resize(count);
+  h5::read_rows(m.file.get(), "contacts/pair", H5T_NATIVE_INT64, c.pair.data(), first, count, m.where);
+  h5::read_rows(m.file.get(), "contacts/overlap", H5T_NATIVE_DOUBLE, c.overlap.data(), first, count, m.where);
+  h5::read_rows(m.file.get(), "contacts/force_normal", H5T_NATIVE_DOUBLE, c.force_normal.data(), first, count, m.where);
+  h5::read_rows(m.file.get(), "contacts/force_tangential", H5T_NATIVE_DOUBLE, c.force_tangential.data(), first, count, m.where);
+  const auto n = static_cast<std::int64_t>(m.particles.size());
+  for (const auto& pr : c.pair)
+    if (pr[0] < 0 || pr[0] >= n || pr[1] < 0 || pr[1] >= n)
+      m.where.fail("dataset '/contacts/pair'", fmt::format("names a particle index outside 0..{}", n - 1));
+  return c;
+}
+
+std::vector<WallSample> TrajectoryReader::walls() const {
+  const auto& m = *impl_;
+  const auto t = m.wall_samples;
+  std::vector<double> time(t);
+  Vec3List top(t), topf(t), botf(t);
+  h5::read_rows(m.file.get(), "walls/time", H5T_NATIVE_DOUBLE, time.data(), 0, t, m.where);
+  h5::read_rows(m.file.get(), "walls/top_position", H5T_NATIVE_DOUBLE, top.data(), 0, t, m.where);
+  h5::read_rows(m.file.get(), "walls/top_force", H5T_NATIVE_DOUBLE, topf.data(), 0, t, m.where);
+  h5::read_rows(m.file.get(), "walls/bottom_force", H5T_NATIVE_DOUBLE, botf.data(), 0, t, m.where);
+  std::vector<WallSample> out(t);
+  for (std::size_t i = 0; i < t; ++i) out[i] = WallSample{time[i], top[i], topf[i], botf[i]};
+  return out;
+}
+
+Timing TrajectoryReader::timing() const {
+  const auto& m = *impl_;
+  auto g = h5::open_group(m.file.get(), "timing", m.where);
+  const std::string obj = "group '/timing'";
+  Timing t;
+  t.steps = h5::read_attr_int64(g.get(), "steps", m.where, obj);
+  t.dt = h5::read_attr_double(g.get(), "dt", m.where, obj);
+  t.loop_seconds = h5::read_attr_double(g.get(), "loop_seconds", m.where, obj);
+  t.startup_seconds = h5::read_attr_double(g.get(), "startup_seconds", m.where, obj);
+  t.threads = static_cast<int>(h5::read_attr_int64(g.get(), "threads", m.where, obj));
+  t.ranks = static_cast<int>(h5::read_attr_int64(g.get(), "ranks", m.where, obj));
+  return t;
+}
+
+Trajectory TrajectoryReader::read_all() const {
+  Trajectory t;
+  t.header = header();
+  t.box = box();
+  t.particles = particles();
+  t.frames.reserve(frame_count());
+  t.contacts.reserve(frame_count());
+  for (std::size_t i = 0; i < frame_count(); ++i) {
+    t.frames.push_back(frame(i));
+    t.contacts.push_back(contacts(i));
+  }
+  t.walls = walls();
+  t.timing = timing();
+  return t;
+}
+
+Trajectory read_trajectory(const std::filesystem::path& path) {
+  return TrajectoryReader(path).read_all();
+}
+
+State read_state(const std::filesystem::path& path) {
+  TrajectoryReader r(path);
+  if (r.frame_count() != 1)
+    throw SchemaError(fmt::format("{}: a shared initial state has exactly one frame; this file has {}.",
+                                  path.string(), r.frame_count()));
+  return r.read_all();
+}
+
+}  // namespace dembench

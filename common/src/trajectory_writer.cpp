@@ -1,0 +1,228 @@
+// Writer of the common trajectory (docs/trajectory_schema.md). Frames are
+// appended as they come so an engine never holds a whole run in memory; the
+// file only gets its final name in close(), so a killed run leaves NAME.partial.
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "dembench/error.hpp"
+#include "dembench/trajectory.hpp"
+#include "hdf5_util.hpp"
+
+namespace dembench {
+
+namespace {
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+void check_frame_shape(const Frame& f, std::size_t n, const std::string& file) {
+  if (f.position.size() != n || f.velocity.size() != n || f.angular_velocity.size() != n)
+    throw SchemaError(fmt::format(
+        "{}: a frame at t = {} s has {} positions, {} velocities and {} angular velocities, but "
+        "the trajectory has {} particles.",
+        file, f.time, f.position.size(), f.velocity.size(), f.angular_velocity.size(), n));
+}
+}  // namespace
+
+struct TrajectoryWriter::Impl {
+  std::filesystem::path final_path;
+  std::filesystem::path partial_path;
+  h5::Where where;
+  h5::Handle file;
+  h5::Handle frames, contacts, walls;
+  h5::Handle time, position, velocity, angvel;
+  h5::Handle offset, pair, overlap, fnormal, ftangential;
+  h5::Handle wtime, wtop, wtopf, wbotf;
+  std::size_t n = 0;
+  long long contact_total = 0;
+  Timing timing;
+  bool closed = false;
+};
+
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, TrajectoryHeader header,
+                                   const Box& box, const ParticleTable& p)
+    : impl_(std::make_unique<Impl>()) {
+  h5::silence_errors();
+  auto& m = *impl_;
+  m.final_path = path;
+  m.partial_path = path;
+  m.partial_path += ".partial";
+  m.where.file = m.partial_path.string();
+  m.n = p.size();
+  if (p.kind.size() != m.n || p.radius.size() != m.n || p.density.size() != m.n ||
+      p.material.size() != m.n)
+    throw SchemaError(fmt::format("{}: the particle table's columns have different lengths.",
+                                  path.string()));
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::error_code ec;
+  std::filesystem::remove(m.partial_path, ec);
+  m.file = h5::Handle(H5Fcreate(m.partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                      H5Fclose);
+  if (!m.file.valid())
+    throw SchemaError(fmt::format("{}: the file could not be created.", m.partial_path.string()));
+  const hid_t root = m.file.get();
+  const auto& w = m.where;
+  if (header.created_utc.empty()) header.created_utc = utc_now();
+  h5::write_attr_string(root, "schema", kTrajectorySchemaName, w);
+  h5::write_attr_ints(root, "schema_version",
+                      {kTrajectorySchemaVersion[0], kTrajectorySchemaVersion[1]}, w);
+  h5::write_attr_string(root, "engine", header.engine, w);
+  h5::write_attr_string(root, "engine_version", header.engine_version, w);
+  h5::write_attr_string(root, "case_name", header.case_name, w);
+  h5::write_attr_string(root, "case_sha256", header.case_sha256, w);
+  h5::write_attr_string(root, "units", "SI", w);
+  h5::write_attr_string(root, "created_utc", header.created_utc, w);
+  {
+    // /case as a fixed-length scalar string: readable by h5dump and h5py alike.
+    h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), std::max<std::size_t>(header.case_text.size(), 1));
+    H5Tset_cset(type.get(), H5T_CSET_UTF8);
+    h5::Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    h5::Handle ds(H5Dcreate2(root, "case", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                             H5P_DEFAULT),
+                  H5Dclose);
+    std::string text = header.case_text.empty() ? std::string(1, '\0') : header.case_text;
+    if (!ds.valid() || H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+      w.fail("dataset '/case'", "could not be written");
+  }
+  {
+    auto g = h5::create_group(root, "box", w);
+    h5::write_attr_double(g.get(), "Lx", box.lx, w);
+    h5::write_attr_double(g.get(), "Lz", box.lz, w);
+    h5::write_attr_ints(g.get(), "periodic", {box.periodic_x ? 1 : 0, 0, box.periodic_z ? 1 : 0}, w);
+    h5::write_attr_double(g.get(), "y_min", box.y_min, w);
+    h5::write_attr_double(g.get(), "y_max", box.y_max, w);
+  }
+  {
+    auto g = h5::create_group(root, "particles", w);
+    const hsize_t n = m.n;
+    std::vector<signed char> kind(m.n);
+    for (std::size_t i = 0; i < m.n; ++i) kind[i] = static_cast<signed char>(p.kind[i]);
+    h5::write_vector(g.get(), "id", H5T_NATIVE_INT64, p.id.data(), {n}, w);
+    h5::write_vector(g.get(), "kind", H5T_NATIVE_SCHAR, kind.data(), {n}, w);
+    h5::write_vector(g.get(), "radius", H5T_NATIVE_DOUBLE, p.radius.data(), {n}, w);
+    h5::write_vector(g.get(), "density", H5T_NATIVE_DOUBLE, p.density.data(), {n}, w);
+    h5::write_vector(g.get(), "material", H5T_NATIVE_INT32, p.material.data(), {n}, w);
+    h5::write_attr_strings(g.get(), "material_names", p.material_names, w);
+  }
+  const hsize_t n = m.n;
+  m.frames = h5::create_group(root, "frames", w);
+  m.time = h5::create_extendible(m.frames.get(), "time", H5T_IEEE_F64LE, {}, 256, false, w);
+  m.position = h5::create_extendible(m.frames.get(), "position", H5T_IEEE_F64LE, {n, 3}, 1, true, w);
+  m.velocity = h5::create_extendible(m.frames.get(), "velocity", H5T_IEEE_F64LE, {n, 3}, 1, true, w);
+  m.angvel = h5::create_extendible(m.frames.get(), "angular_velocity", H5T_IEEE_F64LE, {n, 3}, 1,
+                                   true, w);
+  m.contacts = h5::create_group(root, "contacts", w);
+  m.offset = h5::create_extendible(m.contacts.get(), "offset", H5T_STD_I64LE, {}, 256, false, w);
+  const long long zero = 0;
+  h5::append_rows(m.offset.get(), H5T_NATIVE_LLONG, &zero, 1, w, "/contacts/offset");
+  m.pair = h5::create_extendible(m.contacts.get(), "pair", H5T_STD_I64LE, {2}, 4096, true, w);
+  m.overlap = h5::create_extendible(m.contacts.get(), "overlap", H5T_IEEE_F64LE, {}, 4096, true, w);
+  m.fnormal = h5::create_extendible(m.contacts.get(), "force_normal", H5T_IEEE_F64LE, {3}, 4096,
+                                    true, w);
+  m.ftangential = h5::create_extendible(m.contacts.get(), "force_tangential", H5T_IEEE_F64LE, {3},
+                                        4096, true, w);
+  m.walls = h5::create_group(root, "walls", w);
+  m.wtime = h5::create_extendible(m.walls.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
+  m.wtop = h5::create_extendible(m.walls.get(), "top_position", H5T_IEEE_F64LE, {3}, 1024, false, w);
+  m.wtopf = h5::create_extendible(m.walls.get(), "top_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
+  m.wbotf = h5::create_extendible(m.walls.get(), "bottom_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
+}
+
+TrajectoryWriter::~TrajectoryWriter() = default;  // without close(): only NAME.partial remains
+
+const std::filesystem::path& TrajectoryWriter::path() const { return impl_->final_path; }
+
+void TrajectoryWriter::append_frame(const Frame& frame, const ContactList* contacts) {
+  auto& m = *impl_;
+  if (m.closed) throw SchemaError(fmt::format("{}: append after close.", m.final_path.string()));
+  check_frame_shape(frame, m.n, m.final_path.string());
+  const auto& w = m.where;
+  h5::append_rows(m.time.get(), H5T_NATIVE_DOUBLE, &frame.time, 1, w, "/frames/time");
+  h5::append_rows(m.position.get(), H5T_NATIVE_DOUBLE, frame.position.data(), 1, w,
+                  "/frames/position");
+  h5::append_rows(m.velocity.get(), H5T_NATIVE_DOUBLE, frame.velocity.data(), 1, w,
+                  "/frames/velocity");
+  h5::append_rows(m.angvel.get(), H5T_NATIVE_DOUBLE, frame.angular_velocity.data(), 1, w,
+                  "/frames/angular_velocity");
+  if (contacts != nullptr) {
+    const auto c = contacts->size();
+    if (contacts->overlap.size() != c || contacts->force_normal.size() != c ||
+        contacts->force_tangential.size() != c)
+      throw SchemaError(fmt::format("{}: a contact list's columns have different lengths.",
+                                    m.final_path.string()));
+    for (const auto& pr : contacts->pair)
+      for (auto idx : pr)
+        if (idx < 0 || static_cast<std::size_t>(idx) >= m.n)
+          throw SchemaError(fmt::format("{}: a contact names particle index {} of {}.",
+                                        m.final_path.string(), idx, m.n));
+    h5::append_rows(m.pair.get(), H5T_NATIVE_INT64, contacts->pair.data(), c, w, "/contacts/pair");
+    h5::append_rows(m.overlap.get(), H5T_NATIVE_DOUBLE, contacts->overlap.data(), c, w,
+                    "/contacts/overlap");
+    h5::append_rows(m.fnormal.get(), H5T_NATIVE_DOUBLE, contacts->force_normal.data(), c, w,
+                    "/contacts/force_normal");
+    h5::append_rows(m.ftangential.get(), H5T_NATIVE_DOUBLE, contacts->force_tangential.data(), c,
+                    w, "/contacts/force_tangential");
+    m.contact_total += static_cast<long long>(c);
+  }
+  h5::append_rows(m.offset.get(), H5T_NATIVE_LLONG, &m.contact_total, 1, w, "/contacts/offset");
+}
+
+void TrajectoryWriter::append_walls(const WallSample& s) {
+  auto& m = *impl_;
+  const auto& w = m.where;
+  h5::append_rows(m.wtime.get(), H5T_NATIVE_DOUBLE, &s.time, 1, w, "/walls/time");
+  h5::append_rows(m.wtop.get(), H5T_NATIVE_DOUBLE, s.top_position.data(), 1, w,
+                  "/walls/top_position");
+  h5::append_rows(m.wtopf.get(), H5T_NATIVE_DOUBLE, s.top_force.data(), 1, w, "/walls/top_force");
+  h5::append_rows(m.wbotf.get(), H5T_NATIVE_DOUBLE, s.bottom_force.data(), 1, w,
+                  "/walls/bottom_force");
+}
+
+void TrajectoryWriter::set_timing(const Timing& t) { impl_->timing = t; }
+
+void TrajectoryWriter::close() {
+  auto& m = *impl_;
+  if (m.closed) return;
+  const auto& w = m.where;
+  {
+    auto g = h5::create_group(m.file.get(), "timing", w);
+    h5::write_attr_int64(g.get(), "steps", m.timing.steps, w);
+    h5::write_attr_double(g.get(), "dt", m.timing.dt, w);
+    h5::write_attr_double(g.get(), "loop_seconds", m.timing.loop_seconds, w);
+    h5::write_attr_double(g.get(), "startup_seconds", m.timing.startup_seconds, w);
+    h5::write_attr_int64(g.get(), "threads", m.timing.threads, w);
+    h5::write_attr_int64(g.get(), "ranks", m.timing.ranks, w);
+  }
+  for (auto* h : {&m.time, &m.position, &m.velocity, &m.angvel, &m.offset, &m.pair, &m.overlap,
+                  &m.fnormal, &m.ftangential, &m.wtime, &m.wtop, &m.wtopf, &m.wbotf, &m.frames,
+                  &m.contacts, &m.walls})
+    h->reset();
+  if (H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL) < 0)
+    w.fail("the file", "could not be flushed");
+  m.file.reset();
+  std::filesystem::rename(m.partial_path, m.final_path);
+  m.closed = true;
+}
+
+void write_trajectory(const std::filesystem::path& path, const Trajectory& t) {
+  TrajectoryWriter w(path, t.header, t.box, t.particles);
+  if (!t.contacts.empty() && t.contacts.size() != t.frames.size())
+    throw SchemaError(fmt::format("{}: {} contact lists for {} frames.", path.string(),
+                                  t.contacts.size(), t.frames.size()));
+  for (std::size_t f = 0; f < t.frames.size(); ++f)
+    w.append_frame(t.frames[f], t.contacts.empty() ? nullptr : &t.contacts[f]);
+  for (const auto& s : t.walls) w.append_walls(s);
+  w.set_timing(t.timing);
+  w.close();
+}
+
+}  // namespace dembench

@@ -1,0 +1,27 @@
+# reference_dem: the suite's own DEM engine. A plain C++ library (Eigen,
+# OpenMP, std) that knows nothing of dembench::common; the adapter in
+# adapters/reference maps cases and trajectories onto it.
+add_library(reference_dem
+  src/neighbor_list.cpp
+  src/simulation.cpp
+  src/shear_cell_build.cpp
+  src/shear_protocol.cpp
+)
+add_library(reference_dem::reference_dem ALIAS reference_dem)
+target_include_directories(reference_dem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(reference_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+dembench_set_warnings(reference_dem)
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(reference_dem_unit_tests unit
+    SOURCES
+      tests/test_contact_law.cpp
+      tests/test_collisions.cpp
+      tests/test_oblique_impact.cpp
+      tests/test_neighbor_list.cpp
+      tests/test_history.cpp
+      tests/test_conservation.cpp
+      tests/test_shear_build.cpp
+    LIBS reference_dem::reference_dem)
+endif()

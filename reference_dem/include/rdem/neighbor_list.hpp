@@ -1,0 +1,73 @@
+#pragma once
+// Verlet list from a cell grid. Each pair is stored once, in the row of its
+// lower slot; the slot also holds the pair's shear history, so the force pass
+// reads one sequential stream.
+#include <cstdint>
+#include <vector>
+
+namespace rdem {
+
+struct Domain {
+  double lx = 1.0;
+  double lz = 1.0;
+  bool periodic_x = true;
+  bool periodic_z = true;
+};
+
+// Minimum-image shift for a separation d along a periodic axis of length l.
+inline double minimum_image(double d, double l, double inv_l) {
+  return d - l * __builtin_rint(d * inv_l);
+}
+
+struct NeighborEntry {
+  std::int32_t j = 0;
+  std::int32_t unused = 0;
+  double shear[3] = {0.0, 0.0, 0.0};
+};
+
+struct NeighborList {
+  std::vector<std::int32_t> offset;  // N + 1
+  std::vector<NeighborEntry> entries;
+  [[nodiscard]] std::size_t pairs() const { return entries.size(); }
+};
+
+struct ParticleView {
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* radius;
+  const std::uint8_t* group;  // pairs of two non-free particles are excluded
+  std::int32_t n;
+};
+
+// Cell grid of cubes no smaller than cell_size covering the particles.
+class CellGrid {
+ public:
+  void assign(const ParticleView& p, const Domain& d, double cell_size);
+  [[nodiscard]] std::int32_t cell_count() const { return nx_ * ny_ * nz_; }
+  [[nodiscard]] const std::vector<std::int32_t>& cell_of() const { return cell_of_; }
+  [[nodiscard]] const std::vector<std::int32_t>& start() const { return start_; }
+  // Particles sorted by cell, stable in particle order.
+  [[nodiscard]] const std::vector<std::int32_t>& sorted() const { return sorted_; }
+  // Distinct neighbouring cells (including c itself) of cell c.
+  void neighbours(std::int32_t c, std::vector<std::int32_t>& out) const;
+
+ private:
+  std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
+  double x_lo_ = 0, y_lo_ = 0, z_lo_ = 0;
+  double inv_wx_ = 1, inv_wy_ = 1, inv_wz_ = 1;
+  bool px_ = true, pz_ = true;
+  std::vector<std::int32_t> cell_of_, start_, sorted_;
+};
+
+// Rebuilds `list` from the grid: every pair closer than r_i + r_j + skin.
+// Shear history is left zero; the caller carries it over.
+void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid& grid,
+                         double skin, NeighborList& list);
+
+// Brute-force O(N^2) reference for tests.
+std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,
+                                                                     const Domain& d,
+                                                                     double skin);
+
+}  // namespace rdem

@@ -1,0 +1,111 @@
+#pragma once
+// The plane shear cell of SPEC §3: building the walls and the loose packing,
+// piston compaction, and the shear protocol (pre-shear, production). The
+// library knows nothing of files: output goes through the callbacks below.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rdem/simulation.hpp"
+
+namespace rdem {
+
+struct ShearCellSpec {
+  double lx = 0.0;
+  double lz = 0.0;
+  double mean_radius = 0.0;
+  double radius_spread = 0.1;  // uniform in [(1-s) r, (1+s) r]
+  double bed_height = 0.0;     // nominal gap h between the wall layers after compaction
+  double wall_radius = 0.0;
+  double fin_spacing = 0.0;    // 0: no fins
+  int bed_count = 0;           // light particles
+  int intruder_count = 0;
+  double intruder_top_clearance = 0.0;      // m, in the compacted bed
+  double intruder_region_fraction = 1.0 / 3.0;
+  int bed_material = 0, intruder_material = 0, wall_material = 0;
+  double bed_density = 0.0, intruder_density = 0.0, wall_density = 0.0;
+  double initial_packing_fraction = 0.3;    // of the loose packing
+  std::uint64_t seed = 1;
+};
+
+// Walls, fins and a loose random packing, all at rest. Walls first (bottom,
+// then top), then intruders, then bed particles. Deterministic in the seed.
+std::vector<ParticleInit> build_loose_shear_cell(const ShearCellSpec& spec);
+
+// Bed particle count that fills lx lz h at packing fraction phi.
+int bed_count_for(double lx, double lz, double h, double mean_radius, double spread, double phi);
+
+// The gap: y_b is the top of the bottom monolayer (lowest frozen centre + r),
+// y_t the underside of the top monolayer; h = y_t - y_b.
+struct Gap {
+  double y_bottom = 0.0;
+  double y_top = 0.0;
+  [[nodiscard]] double h() const { return y_top - y_bottom; }
+};
+Gap measure_gap(const Simulation& sim);
+
+struct ProgressInfo {
+  std::string stage;
+  double sim_time = 0.0;      // s, in the current stage's clock
+  double sim_time_end = 0.0;  // s, the stage's end at the latest
+  double steps_per_second = 0.0;
+};
+
+struct Hooks {
+  std::function<void(const Simulation&)> frame;  // called with contacts recorded if asked
+  std::function<void(const Simulation&)> wall;
+  std::function<void(const ProgressInfo&)> progress;
+  double progress_interval_s = 2.0;  // wall clock between progress calls
+};
+
+struct CompactionSpec {
+  double load = 0.0;       // P A, N
+  double wall_mass = 0.0;  // P A / g
+  double max_time = 2.0;   // s
+  // Stop when the total kinetic energy (free particles and top wall) falls
+  // below this, J (cases/SCHEMA.md: compaction_ke_ratio x P A d).
+  double ke_threshold = 0.0;
+  double min_time = 0.0;        // s: not before (the piston must reach the bed)
+  double check_interval = 0.0;  // s between checks; 0: 200 steps
+};
+
+struct CompactionResult {
+  long long steps = 0;
+  double time = 0.0;
+  double kinetic_energy = 0.0;  // J, at the end
+  bool converged = false;
+  double loop_seconds = 0.0;
+};
+
+// Piston compaction: top wall free in y under the load, no gravity, no shear.
+CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hooks& hooks);
+
+struct ShearRunSpec {
+  double top_velocity = 1.0;
+  bool constant_volume = false;  // gap frozen at the end of pre-shear
+  GravityMode production_gravity = GravityMode::intruders;
+  double preshear_strain = 5.0;
+  double max_strain = 50.0;              // total (pre-shear included), as in cases/SCHEMA.md
+  double stop_intruder_distance = 0.0;   // intruder centre to y_b; 0: off
+  double frame_interval = 0.0;           // s; 0: no frames
+  double wall_interval = 0.0;            // s; 0: no wall samples
+  bool contacts = true;
+  long long max_steps = 0;               // > 0: stop after this many steps in all
+};
+
+struct ShearRunResult {
+  long long steps = 0;
+  double loop_seconds = 0.0;  // wall clock of the stepping alone
+  double production_start = 0.0;
+  double end_time = 0.0;
+  double gap = 0.0;  // h at the start of the run
+  std::string end_reason;
+};
+
+// Linear profile start, pre-shear without gravity, then production with the
+// chosen gravity. The simulation must already hold the load and wall mass
+// (constant pressure) and have its time at zero.
+ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks& hooks);
+
+}  // namespace rdem

@@ -1,0 +1,171 @@
+#pragma once
+// The time-stepping core: structure-of-arrays particle data, a Verlet list
+// built from cell lists and carrying the shear history in its slots, the
+// SPEC §4 force kernel, velocity-Verlet as LIGGGHTS fix nve/sphere, and the
+// shear cell's boundary bodies (frozen bottom wall, rigid top wall).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rdem/neighbor_list.hpp"
+
+namespace rdem {
+
+enum class Group : std::uint8_t {
+  free = 0,      // integrated normally
+  frozen = 1,    // never moves (bottom wall, fixed collision partner)
+  top_wall = 2,  // part of the rigid top wall
+};
+
+enum class GravityMode { none, intruders, all };
+enum class TopWallMode {
+  free_y,   // constant pressure: v_y from the load P A and the contact forces
+  fixed_y,  // constant volume: v_y = 0
+};
+
+struct Material {
+  double youngs = 0.0;  // Pa, already divided by any stiffness scale
+  double poisson = 0.0;
+  double friction = 0.0;
+};
+
+struct ParticleInit {
+  std::array<double, 3> x{};
+  std::array<double, 3> v{};
+  std::array<double, 3> w{};
+  double radius = 0.0;
+  double density = 0.0;
+  int material = 0;
+  Group group = Group::free;
+  bool intruder = false;
+};
+
+struct Config {
+  double lx = 1.0;  // periodic lengths; used only where periodic_* is set
+  double lz = 1.0;
+  bool periodic_x = true;
+  bool periodic_z = true;
+  double dt = 0.0;
+  double skin = 0.0;
+  double restitution = 0.9;
+  std::vector<Material> materials;
+  GravityMode gravity = GravityMode::none;
+  double g = 9.81;  // along -y
+  TopWallMode top_mode = TopWallMode::fixed_y;
+  double top_vx = 0.0;    // prescribed x velocity of the top wall
+  double top_load = 0.0;  // N, downward, when top_mode == free_y
+  double top_mass = 0.0;  // kg; 0: the sum of the top particles' masses
+  // Blow-up: an overlap above this fraction of R* stops the run.
+  double blowup_overlap_fraction = 0.3;
+  int threads = 1;
+  bool reorder = true;  // sort particles by cell at each rebuild (locality)
+};
+
+// One contact as written to output (indices are input order).
+struct ContactRecord {
+  std::int32_t i = 0;
+  std::int32_t j = 0;
+  double overlap = 0.0;
+  std::array<double, 3> fn{};  // on i from j
+  std::array<double, 3> ft{};
+};
+
+struct WallForces {
+  std::array<double, 3> top{};     // contact force of the particles on the top wall
+  std::array<double, 3> bottom{};  // ... on the frozen particles
+};
+
+class Simulation {
+ public:
+  Simulation(Config config, const std::vector<ParticleInit>& particles);
+
+  // Computes the initial forces (no history update), as LIGGGHTS's setup.
+  void setup();
+  // One velocity-Verlet step. If record_contacts, contacts() holds this step's.
+  void step(bool record_contacts = false);
+
+  [[nodiscard]] std::size_t size() const { return x_.size(); }
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] long long steps() const { return step_; }
+  [[nodiscard]] const Config& config() const { return cfg_; }
+  [[nodiscard]] long long rebuilds() const { return rebuilds_; }
+
+  // Settings the shear protocol switches between stages.
+  void set_gravity(GravityMode mode) { cfg_.gravity = mode; }
+  void set_top_wall(TopWallMode mode, double vx);
+  void set_top_load(double load) { cfg_.top_load = load; }
+  void set_time(double t) { time_ = t; }
+
+  // Per-particle state in input order.
+  [[nodiscard]] std::vector<std::array<double, 3>> positions() const;
+  [[nodiscard]] std::vector<std::array<double, 3>> velocities() const;
+  [[nodiscard]] std::vector<std::array<double, 3>> angular_velocities() const;
+  void set_velocity(std::size_t input_index, const std::array<double, 3>& v,
+                    const std::array<double, 3>& w);
+  [[nodiscard]] double radius(std::size_t input_index) const;
+  [[nodiscard]] double mass(std::size_t input_index) const;
+  [[nodiscard]] Group group(std::size_t input_index) const;
+  [[nodiscard]] bool intruder(std::size_t input_index) const;
+
+  [[nodiscard]] const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  [[nodiscard]] WallForces wall_forces() const;
+  [[nodiscard]] std::array<double, 3> top_wall_position() const { return top_pos_; }
+  [[nodiscard]] double top_wall_velocity_y() const { return top_vy_; }
+  [[nodiscard]] double top_wall_mass() const { return top_mass_; }
+  // Kinetic energy (translation + rotation) of the free particles.
+  [[nodiscard]] double kinetic_energy() const;
+  [[nodiscard]] std::array<double, 3> momentum() const;
+  [[nodiscard]] long long free_count() const { return free_count_; }
+
+  // Contact history of the pair of input indices (a, b): the shear
+  // displacement of a relative to b, zero if none. For tests.
+  [[nodiscard]] std::array<double, 3> shear_history(std::size_t a, std::size_t b) const;
+  // Neighbour pairs (input indices, a < b) currently in the list. For tests.
+  [[nodiscard]] std::vector<std::array<std::int32_t, 2>> neighbour_pairs() const;
+  // Forces rebuild of the neighbour list (and reordering) now. For tests
+  // and benchmarks.
+  void rebuild();
+  // One force evaluation (contacts, history update, gravity) without moving
+  // anything. For benchmarks of the contact kernel.
+  void evaluate_forces() { compute_forces(true, false); }
+  [[nodiscard]] std::size_t neighbour_count() const { return list_.pairs(); }
+
+ private:
+  void initial_integrate();
+  void final_integrate();
+  void compute_forces(bool update_history, bool record);
+  bool needs_rebuild();
+  void permute(const std::vector<std::int32_t>& order);
+  void check_blow_up();
+  template <bool Record>
+  void force_rows(std::int32_t begin, std::int32_t end, double* fx, double* fy, double* fz,
+                  double* tx, double* ty, double* tz, bool update_history,
+                  std::vector<ContactRecord>* records, int* bad);
+
+  Config cfg_;
+  // structure of arrays, in slot order (slots are permuted by reordering)
+  std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
+  std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;
+  std::vector<double> rad_, mass_, inv_mass_, inv_inertia_;
+  std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
+  std::vector<std::uint8_t> mat_, group_, intruder_;
+  std::vector<std::int32_t> input_of_slot_, slot_of_input_;
+  NeighborList list_;
+  std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
+  int nmat_ = 0;
+  double beta_ = 0.0;
+  double rmax_ = 0.0;
+  double time_ = 0.0;
+  long long step_ = 0;
+  long long rebuilds_ = 0;
+  long long free_count_ = 0;
+  double top_vy_ = 0.0;
+  double top_mass_ = 0.0;
+  double top_fy_ = 0.0;  // contact force on the top wall in y, last evaluation
+  std::array<double, 3> top_pos_{};
+  std::vector<ContactRecord> contacts_;
+  std::vector<std::vector<double>> thread_buffers_;
+  std::vector<std::vector<ContactRecord>> thread_records_;
+};
+
+}  // namespace rdem

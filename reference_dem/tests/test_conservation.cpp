@@ -1,0 +1,125 @@
+// Conservation laws: energy for e = 1, mu = 0 in a dense box (bounded
+// drift), and total momentum to round-off without walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_support.hpp"
+
+namespace rdem::test {
+namespace {
+
+constexpr double kLx = 0.06, kLz = 0.06;
+constexpr double kE = 1e9;
+
+// A compressed simple-cubic arrangement with random velocities; optional
+// frozen layers below and above keep it dense.
+std::vector<ParticleInit> dense_block(bool walls, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 6;
+  const double a = kLx / n;  // spacing
+  const double r = 0.51 * a; // 2 % diameter overlap on average
+  std::vector<ParticleInit> out;
+  for (int iy = 0; iy < n; ++iy)
+    for (int iz = 0; iz < n; ++iz)
+      for (int ix = 0; ix < n; ++ix) {
+        ParticleInit p;
+        p.x = {(ix + 0.5) * a + 0.01 * a * u(gen), (iy + 1.5) * a + 0.01 * a * u(gen),
+               (iz + 0.5) * a + 0.01 * a * u(gen)};
+        p.v = {u(gen), u(gen), u(gen)};
+        p.w = {100.0 * u(gen), 100.0 * u(gen), 100.0 * u(gen)};
+        p.radius = r * (1.0 + 0.01 * u(gen));
+        p.density = 2500.0;
+        out.push_back(p);
+      }
+  if (walls)
+    for (const double y : {0.5 * a, (n + 1.5) * a})
+      for (int iz = 0; iz < n; ++iz)
+        for (int ix = 0; ix < n; ++ix) {
+          ParticleInit p;
+          p.x = {(ix + 0.5) * a, y, (iz + 0.5) * a};
+          p.radius = 0.5 * a;
+          p.density = 2500.0;
+          p.group = Group::frozen;
+          out.push_back(p);
+        }
+  return out;
+}
+
+Config periodic_config(double e, double mu) {
+  Config c;
+  c.lx = kLx;
+  c.lz = kLz;
+  Material m{kE, 0.3, mu};
+  c.materials = {m};
+  c.restitution = e;
+  const double r = 0.005, mass = sphere_mass(r, 2500.0);
+  c.dt = hertz_theory(0.5 * mass, 0.5 * r, law::effective_youngs(kE, 0.3, kE, 0.3), 2.0).t_c / 50.0;
+  c.skin = 0.1 * r;
+  return c;
+}
+
+// Kinetic plus elastic energy, the latter (8/15) Y* sqrt(R*) delta^(5/2)
+// per contact, recomputed here from positions.
+double total_energy(const Simulation& sim) {
+  const auto pos = sim.positions();
+  const double y = law::effective_youngs(kE, 0.3, kE, 0.3);
+  const double lx = sim.config().lx, lz = sim.config().lz;
+  double pot = 0.0;
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    for (std::size_t j = i + 1; j < sim.size(); ++j) {
+      if (sim.group(i) != Group::free && sim.group(j) != Group::free) continue;
+      double dx = pos[i][0] - pos[j][0], dy = pos[i][1] - pos[j][1], dz = pos[i][2] - pos[j][2];
+      dx -= lx * std::round(dx / lx);
+      dz -= lz * std::round(dz / lz);
+      const double d = sim.radius(i) + sim.radius(j) - std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (d > 0)
+        pot += 8.0 / 15.0 * y * std::sqrt(law::effective_radius(sim.radius(i), sim.radius(j))) *
+               std::pow(d, 2.5);
+    }
+  return sim.kinetic_energy() + pot;
+}
+
+TEST(Conservation, EnergyIsConservedForElasticFrictionlessContacts) {
+  Simulation sim(periodic_config(1.0, 0.0), dense_block(true, 4));
+  sim.setup();
+  const double e0 = total_energy(sim);
+  double worst = 0.0;
+  for (int block = 0; block < 20; ++block) {
+    for (int k = 0; k < 500; ++k) sim.step();
+    worst = std::max(worst, std::fabs(total_energy(sim) - e0) / e0);
+  }
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_GT(sim.rebuilds(), 5);
+}
+
+TEST(Conservation, MomentumIsConservedWithoutWalls) {
+  for (const int threads : {1, 2}) {
+    Config c = periodic_config(0.7, 0.5);
+    c.threads = threads;
+    Simulation sim(c, dense_block(false, 5));
+    sim.setup();
+    const auto p0 = sim.momentum();
+    double scale = 0.0;
+    for (std::size_t i = 0; i < sim.size(); ++i) scale += sim.mass(i);  // |v| ~ 1 m/s
+    for (int k = 0; k < 5000; ++k) sim.step();
+    const auto p1 = sim.momentum();
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(p1[static_cast<std::size_t>(a)], p0[static_cast<std::size_t>(a)], 1e-12 * scale);
+    EXPECT_GT(sim.rebuilds(), 2);
+  }
+}
+
+TEST(Conservation, SerialRunsAreBitIdentical) {
+  auto run = [] {
+    Simulation sim(periodic_config(0.7, 0.5), dense_block(true, 6));
+    sim.setup();
+    for (int k = 0; k < 2000; ++k) sim.step();
+    return std::make_pair(sim.positions(), sim.angular_velocities());
+  };
+  EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace rdem::test

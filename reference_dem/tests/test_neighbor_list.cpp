@@ -1,0 +1,101 @@
+// The Verlet list against brute force on random periodic configurations,
+// across rebuilds, reorderings and periodic crossings.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "rdem/neighbor_list.hpp"
+#include "rdem/simulation.hpp"
+
+namespace rdem {
+namespace {
+
+std::vector<ParticleInit> random_gas(int n, double lx, double ly, double lz, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<ParticleInit> p(static_cast<std::size_t>(n));
+  for (auto& q : p) {
+    q.x = {u(gen) * lx, u(gen) * ly, u(gen) * lz};
+    q.v = {u(gen) - 0.5, u(gen) - 0.5, u(gen) - 0.5};
+    q.radius = 0.01 * (0.8 + 0.4 * u(gen));
+    q.density = 1000.0;
+    // a few frozen particles to exercise the wall-wall exclusion
+    q.group = u(gen) < 0.1 ? Group::frozen : Group::free;
+  }
+  return p;
+}
+
+std::vector<std::array<std::int32_t, 2>> brute(const Simulation& sim, double skin) {
+  const auto pos = sim.positions();
+  const auto n = sim.size();
+  std::vector<double> x(n), y(n), z(n), r(n);
+  std::vector<std::uint8_t> g(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = pos[i][0];
+    y[i] = pos[i][1];
+    z[i] = pos[i][2];
+    r[i] = sim.radius(i);
+    g[i] = static_cast<std::uint8_t>(sim.group(i));
+  }
+  const ParticleView v{x.data(), y.data(), z.data(), r.data(), g.data(), static_cast<std::int32_t>(n)};
+  const Domain d{sim.config().lx, sim.config().lz, sim.config().periodic_x, sim.config().periodic_z};
+  std::vector<std::array<std::int32_t, 2>> out;
+  for (const auto& [a, b] : brute_force_pairs(v, d, skin)) out.push_back({a, b});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(NeighbourList, EqualsBruteForceAfterEveryRebuild) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Config c;
+    c.lx = 0.2;
+    c.lz = 0.15;
+    c.dt = 1e-3;
+    c.skin = 0.004;
+    c.restitution = 1.0;
+    c.materials = {Material{1e3, 0.3, 0.0}};  // soft and frictionless: a gas
+    c.threads = 1;
+    c.blowup_overlap_fraction = 100.0;  // random placement overlaps; soft contacts sort it out
+    Simulation sim(c, random_gas(600, c.lx, 0.3, c.lz, seed));
+    sim.setup();
+    EXPECT_EQ(sim.neighbour_pairs(), brute(sim, c.skin));
+    long long last = sim.rebuilds();
+    int checked = 0;
+    for (int k = 0; k < 400; ++k) {
+      sim.step();
+      // Between rebuilds every touching pair must be listed.
+      const auto listed = sim.neighbour_pairs();
+      for (const auto& pr : brute(sim, 0.0))
+        ASSERT_TRUE(std::binary_search(listed.begin(), listed.end(), pr)) << "step " << k;
+      if (sim.rebuilds() != last) {
+        last = sim.rebuilds();
+        EXPECT_EQ(listed, brute(sim, c.skin));
+        ++checked;
+      }
+    }
+    // Speeds ~0.3 m/s over 0.4 s: many rebuilds and periodic crossings.
+    EXPECT_GT(checked, 10);
+  }
+}
+
+TEST(NeighbourList, SmallPeriodicBoxListsEachPairOnce) {
+  // Two cells or fewer across a periodic axis must not duplicate pairs.
+  Config c;
+  c.lx = 0.05;
+  c.lz = 0.07;
+  c.dt = 1e-3;
+  c.skin = 0.004;
+  c.materials = {Material{1e3, 0.3, 0.0}};
+  c.blowup_overlap_fraction = 100.0;
+  Simulation sim(c, random_gas(30, c.lx, 0.05, c.lz, 9));
+  sim.setup();
+  const auto listed = sim.neighbour_pairs();
+  const std::set<std::array<std::int32_t, 2>> unique(listed.begin(), listed.end());
+  EXPECT_EQ(unique.size(), listed.size());
+  EXPECT_EQ(listed, brute(sim, c.skin));
+}
+
+}  // namespace
+}  // namespace rdem

@@ -1,0 +1,39 @@
+# dembench::validation — the one observable extractor (SPEC §7), the paper's
+# checks (SPEC §8) with criteria as data (criteria.toml), and the report.
+add_library(dembench_validation
+  src/stats.cpp
+  src/geometry.cpp
+  src/extract.cpp
+  src/run_info.cpp
+  src/observables_json.cpp
+  src/fits.cpp
+  src/criteria.cpp
+  src/checks.cpp
+  src/agreement.cpp
+  src/report.cpp
+)
+add_library(dembench::validation ALIAS dembench_validation)
+target_include_directories(dembench_validation PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(dembench_validation
+  PUBLIC dembench::common Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE PkgConfig::TOMLPP)
+# Default locations of the criteria file and the plotting script.
+target_compile_definitions(dembench_validation PRIVATE
+  DEMBENCH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+dembench_set_warnings(dembench_validation)
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(validation_tests unit
+    SOURCES
+      tests/synthetic.cpp
+      tests/test_stats.cpp
+      tests/test_geometry.cpp
+      tests/test_extract.cpp
+      tests/test_fits.cpp
+      tests/test_checks.cpp
+      tests/test_report.cpp
+      
+    LIBS dembench::validation
+    TIMEOUT 120)
+endif()

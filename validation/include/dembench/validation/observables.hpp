@@ -1,0 +1,145 @@
+#pragma once
+// The observables of one run (SPEC §7), extracted from the common trajectory
+// alone so every engine is measured by exactly the same code.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dembench/trajectory.hpp"
+
+namespace dembench {
+struct Case;
+}
+
+namespace dembench::validation {
+
+inline constexpr const char* kObservablesSchema = "dembench-observables";
+inline constexpr int kObservablesSchemaMajor = 1;
+inline constexpr int kObservablesSchemaMinor = 0;
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// One value with its uncertainty and how that uncertainty was obtained.
+struct Measurement {
+  double value = kNaN;
+  double uncertainty = kNaN;  // one standard error
+  std::string unit;
+  std::string method;         // "block average", "intruder spread", "propagated", "exact"
+  double tau_int = kNaN;      // integrated correlation time, samples
+  double tau_int_seconds = kNaN;
+  long long block_size = 0;   // samples per block
+  long long blocks = 0;
+  long long samples = 0;
+  double spread = kNaN;       // v_s: standard deviation over the intruders
+  [[nodiscard]] bool valid() const { return std::isfinite(value); }
+};
+
+// The part of the run that was measured, and why it starts and ends there.
+struct SteadyWindow {
+  double stage_start = 0.0;   // production start from the case stages (end of pre-shear)
+  double t_start = 0.0;       // after the stationarity test
+  double t_end = 0.0;
+  long long frames = 0;
+  long long wall_samples = 0;
+  long long dropped_blocks = 0;  // leading blocks removed by the stationarity test
+  long long test_blocks = 0;
+  std::string end_reason;     // "end of trajectory", "intruder near bottom wall", "requested"
+};
+
+// Everything about the run that the checks and the report need besides the
+// measured values: taken from the case text and the trajectory header.
+struct RunInfo {
+  std::string engine;
+  std::string engine_version;
+  std::string case_name;
+  std::string case_sha256;
+  std::string source;          // trajectory path
+  double diameter = kNaN;      // mean diameter d, m
+  double rho_light = kNaN;
+  double rho_heavy = kNaN;
+  double g = 9.81;
+  bool full_gravity = false;
+  bool constant_volume = false;
+  double pressure_setpoint = kNaN;
+  double top_velocity = kNaN;
+  double stiffness_scale = kNaN;
+  double rigidity_kappa = kNaN;
+  double restitution = kNaN;
+  double dt = kNaN;
+  double lx = kNaN;
+  double lz = kNaN;
+  double preshear_time = 0.0;
+  long long n_total = 0;
+  long long n_bed = 0;
+  long long n_intruder = 0;
+  long long n_wall = 0;
+  long long steps = 0;
+  double loop_seconds = kNaN;
+};
+
+struct Observables {
+  RunInfo run;
+  SteadyWindow window;
+  std::map<std::string, Measurement> values;
+  // Throws Error naming the observable when absent.
+  [[nodiscard]] const Measurement& at(const std::string& name) const;
+  [[nodiscard]] double value(const std::string& name) const;  // NaN when absent
+};
+
+struct ExtractOptions {
+  double wall_exclusion_d = 2.0;       // central region: this many d from each wall surface
+  double bin_width_d = 1.0;            // velocity-profile bins
+  double local_half_width_d = 2.0;     // full gravity: profile fitted within this of the intruders
+  double stop_intruder_distance_d = 2.0;  // window ends when an intruder gets this close to the bottom
+  bool stationarity_test = true;
+  long long stationarity_blocks = 10;
+  double stationarity_sigma = 3.0;
+  std::optional<double> t_start;       // overrides the case stages when set
+  std::optional<double> t_end;
+};
+
+// Names of the values extract() fills (those that the run supports).
+namespace obs {
+inline constexpr const char* shear_rate = "shear_rate";
+inline constexpr const char* shear_rate_local = "shear_rate_local";
+inline constexpr const char* pressure = "pressure";
+inline constexpr const char* pressure_top = "pressure_top";
+inline constexpr const char* pressure_bottom = "pressure_bottom";
+inline constexpr const char* shear_stress = "shear_stress";
+inline constexpr const char* shear_stress_top = "shear_stress_top";
+inline constexpr const char* shear_stress_bottom = "shear_stress_bottom";
+inline constexpr const char* mu_eff = "mu_eff";
+inline constexpr const char* packing_fraction = "packing_fraction";
+inline constexpr const char* coordination_number = "coordination_number";
+inline constexpr const char* inertia_number = "inertia_number";
+inline constexpr const char* shear_rate_dimless = "shear_rate_dimless";
+inline constexpr const char* segregation_velocity = "segregation_velocity";
+inline constexpr const char* segregation_velocity_dimless = "segregation_velocity_dimless";
+inline constexpr const char* density_ratio = "density_ratio";
+}  // namespace obs
+
+// RunInfo from the case (parsed from header.case_text) and the trajectory.
+RunInfo run_info(const Trajectory& t);
+RunInfo run_info(const Trajectory& t, const Case& c);
+
+// The full extractor: run_info(t) then extract(t, info, options).
+Observables extract(const Trajectory& t, const ExtractOptions& options = {});
+// Core, usable without a case text (synthetic trajectories in tests).
+Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptions& options = {});
+
+nlohmann::json to_json(const Observables& o);
+Observables observables_from_json(const nlohmann::json& j, const std::string& label);
+Observables read_observables(const std::filesystem::path& file);
+// Atomic: written to a temporary file in the same folder, then renamed.
+void write_observables(const std::filesystem::path& file, const Observables& o);
+void write_text_atomically(const std::filesystem::path& file, const std::string& text);
+
+// A readable table of the values, for the terminal.
+std::string format_table(const Observables& o);
+
+}  // namespace dembench::validation

@@ -1,0 +1,55 @@
+#pragma once
+// `dembench report DIR`: every observables file under DIR, the checks, the
+// cross-engine agreement, the paper's figures (matplotlib, via
+// validation/plot_report.py) and the bench tables, in one self-contained HTML
+// page plus a short Markdown summary.
+//
+// Layout of DIR (searched recursively; anything else is ignored):
+//   **/obs.json, **/*.obs.json   one run's observables (dembench extract -o)
+//   **/bench.json                per-step cost results (dembench bench), optional
+// The suggested campaign layout is DIR/<job>/<engine>/obs.json.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dembench/validation/checks.hpp"
+
+namespace dembench::validation {
+
+struct ReportOptions {
+  std::filesystem::path dir;
+  std::filesystem::path html;         // default DIR/report.html
+  std::filesystem::path markdown;     // default: html with extension .md
+  std::filesystem::path criteria;     // default default_criteria_path()
+  std::filesystem::path plot_script;  // default default_plot_script()
+  bool figures = true;                // false: no Python, a note instead of the figures
+};
+
+struct ReportOutcome {
+  std::size_t runs = 0;
+  std::size_t passed = 0, failed = 0, skipped = 0;
+  std::vector<std::string> figures;   // names of the figures embedded
+  std::filesystem::path html, markdown;
+  std::string markdown_text;
+  [[nodiscard]] bool claims_failed() const { return failed > 0; }
+};
+
+inline const std::vector<std::string>& report_figures() {
+  static const std::vector<std::string> names{"fig2a", "fig2b", "fig3", "fig4", "fig5a", "fig5b"};
+  return names;
+}
+
+std::vector<std::filesystem::path> find_observables(const std::filesystem::path& dir);
+std::vector<std::filesystem::path> find_bench_results(const std::filesystem::path& dir);
+std::filesystem::path default_plot_script();
+// $DEMBENCH_PYTHON, else /usr/bin/python3 (Debian's, with python3-matplotlib), else PATH.
+std::filesystem::path plot_python();
+
+// Throws Error when the suite cannot do its job (no runs, unreadable files,
+// the plotting script failing); failed claims are only counted.
+ReportOutcome write_report(const ReportOptions& options);
+
+std::string base64_encode(const std::string& bytes);
+std::string html_escape(const std::string& s);
+
+}  // namespace dembench::validation

@@ -1,0 +1,287 @@
+#!/usr/bin/env python3
+"""Draw the paper's figures for `dembench report` with matplotlib.
+
+Usage: plot_report.py SERIES.json OUTDIR
+
+SERIES.json is written by the C++ report (validation/src/report.cpp): per
+engine, its runs' dimensionless observables and the fits the checks made.
+This script only draws; every number comes from the suite. It writes
+OUTDIR/<name>.png for every name in series["figures"]. Engines are told
+apart by colour, density ratios by marker (circle 2, triangle 3, square 6, as
+in the paper); constant-volume runs are drawn open, full-gravity runs with a
+cross.
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
+
+MARKERS = {2.0: "o", 3.0: "^", 6.0: "s"}
+COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+
+
+def finite(*values):
+    return all(v is not None and math.isfinite(v) for v in values)
+
+
+def marker(rho):
+    for key, m in MARKERS.items():
+        if rho is not None and abs(rho - key) < 0.05:
+            return m
+    return "D"
+
+
+def points(ax, engine, colour, xkey, yfun, xerr=None, yerr=None, label=True):
+    """Scatter every run of an engine; returns how many points were drawn."""
+    drawn = 0
+    seen = set()
+    for r in engine["runs"]:
+        x = r.get(xkey)
+        y = yfun(r)
+        if not finite(x, y):
+            continue
+        m = marker(r.get("rho"))
+        face = "none" if r.get("constant_volume") else colour
+        lab = None
+        if label and m not in seen:
+            lab = f'{engine["name"]}, ρ̄={r.get("rho"):.3g}'
+            seen.add(m)
+        ax.plot(x, y, linestyle="none", marker=m, markerfacecolor=face, markeredgecolor=colour,
+                markersize=5, label=lab)
+        if r.get("full_gravity"):
+            ax.plot(x, y, linestyle="none", marker="x", color=colour, markersize=4)
+        if yerr is not None and finite(yerr(r)):
+            ax.errorbar(x, y, yerr=yerr(r), color=colour, linestyle="none", linewidth=0.6)
+        drawn += 1
+    return drawn
+
+
+def log_if_wide(ax, values, axis="x"):
+    v = [x for x in values if finite(x) and x > 0]
+    if len(v) >= 2 and max(v) / min(v) > 20:
+        (ax.set_xscale if axis == "x" else ax.set_yscale)("log")
+
+
+def empty_note(ax, drawn):
+    if drawn == 0:
+        ax.text(0.5, 0.5, "no runs with these observables", transform=ax.transAxes,
+                ha="center", va="center", color="0.4")
+
+
+def finish(fig, ax, path, legend=True):
+    # The legend sits outside the axes so it never hides points or an inset.
+    if legend and ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    every = list(fig.axes)
+    for a in fig.axes:
+        every.extend(getattr(a, "child_axes", []))
+    for a in every:
+        if a.get_xscale() == "log":
+            a.xaxis.set_minor_formatter(NullFormatter())
+        if a.get_yscale() == "log":
+            a.yaxis.set_minor_formatter(NullFormatter())
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def all_values(engines, key):
+    return [r.get(key) for e in engines for r in e["runs"]]
+
+
+def vs(r):
+    return r.get("vs")
+
+
+def vs_err(r):
+    return r.get("vs_err")
+
+
+def vs_trad(r):
+    rho, v = r.get("rho"), r.get("vs")
+    return v / (rho - 1.0) if finite(rho, v) and rho > 1.0 else None
+
+
+def vs_eq7(r):
+    rho, v = r.get("rho"), r.get("vs")
+    return v * math.sqrt(rho) / (rho - 1.0) if finite(rho, v) and rho > 1.0 else None
+
+
+def phi_inset(ax, engines, loc=(0.62, 0.12, 0.34, 0.3)):
+    ins = ax.inset_axes(loc)
+    for k, e in enumerate(engines):
+        points(ins, e, COLOURS[k % len(COLOURS)], "I", lambda r: r.get("phi"), label=False)
+    ins.axhline(0.52, color="0.5", linewidth=0.6, linestyle=":")
+    ins.set_xlabel("I", fontsize=6)
+    ins.set_ylabel("φ", fontsize=6)
+    ins.tick_params(labelsize=5)
+    log_if_wide(ins, all_values(engines, "I"))
+
+
+def fig2a(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    n = sum(points(ax, e, COLOURS[k % len(COLOURS)], "gbar", vs, yerr=vs_err) for k, e in enumerate(engines))
+    ax.set_xlabel("γ̄ = γ̇ sqrt(d/g)")
+    ax.set_ylabel("v̄_s = v_s / sqrt(g d)")
+    ax.set_title("Fig. 2a: segregation velocity against shear rate")
+    empty_note(ax, n)
+    phi_inset(ax, engines, (0.1, 0.55, 0.32, 0.3))
+    finish(fig, ax, path)
+
+
+def fig2b(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    n = sum(points(ax, e, COLOURS[k % len(COLOURS)], "I", vs, yerr=vs_err) for k, e in enumerate(engines))
+    ax.set_xlabel("I = γ̇ d sqrt(ρ_l / P)")
+    ax.set_ylabel("v̄_s")
+    ax.set_title("Fig. 2b: segregation velocity against inertia number")
+    empty_note(ax, n)
+    finish(fig, ax, path)
+
+
+FIXED_MARKERS = ["^", "D", "s", "v", "o", "P"]
+
+
+def fig3(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    ins = ax.inset_axes((0.66, 0.1, 0.31, 0.25))
+    n = 0
+    for k, e in enumerate(engines):
+        c = COLOURS[k % len(COLOURS)]
+        for j, f in enumerate(e["fixed"]):
+            if not f["x"]:
+                continue
+            m = FIXED_MARKERS[j % len(FIXED_MARKERS)]
+            ax.errorbar(f["x"], f["y"], yerr=f["y_err"], marker=m, color=c, linestyle="none",
+                        markersize=5, label=f'{e["name"]}, I={f["I"]:.4g}')
+            n += len(f["x"])
+            if finite(f.get("slope")):
+                xmax = max(f["x"]) * 1.1
+                ax.plot([0, xmax], [0, f["slope"] * xmax], color=c, linewidth=0.8)
+            dm1 = [r - 1.0 for r in f["rho"]]
+            ins.plot(dm1, f["y"], marker=m, color=c, linestyle="none", markersize=3)
+            if f.get("trad_ok") and finite(f.get("trad_n"), f.get("trad_c")):
+                lo, hi = min(dm1), max(dm1)
+                xs = [lo * (hi / lo) ** (t / 20) for t in range(21)]
+                ins.plot(xs, [f["trad_c"] * x ** f["trad_n"] for x in xs], color=c, linewidth=0.6)
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("(ρ̄ − 1) / sqrt(ρ̄)")
+    ax.set_ylabel("v̄_s at fixed I")
+    ax.set_title("Fig. 3: density scaling at fixed inertia number")
+    ins.set_xscale("log")
+    ins.set_yscale("log")
+    ins.set_xlabel("ρ̄ − 1", fontsize=6)
+    ins.set_ylabel("v̄_s", fontsize=6)
+    ins.tick_params(labelsize=5)
+    empty_note(ax, n)
+    finish(fig, ax, path)
+
+
+def fig4(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    n = sum(points(ax, e, COLOURS[k % len(COLOURS)], "gbar", vs_trad) for k, e in enumerate(engines))
+    ax.set_xlabel("γ̄")
+    ax.set_ylabel("v̄_s / (ρ̄ − 1)")
+    ax.set_title("Fig. 4: traditional density scaling")
+    empty_note(ax, n)
+    finish(fig, ax, path)
+
+
+def geomspace(lo, hi, n=60):
+    return [lo * (hi / lo) ** (t / (n - 1)) for t in range(n)]
+
+
+def z_model(t, i):
+    return t["z_c"] * (i / t["i_c"]) ** (-(t["a_lo"] if i < t["i_c"] else t["a_hi"]))
+
+
+def fig5a(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    ins = ax.inset_axes((0.6, 0.12, 0.36, 0.32))
+    n = 0
+    i_all = [x for x in all_values(engines, "I") if finite(x) and x > 0]
+    for k, e in enumerate(engines):
+        c = COLOURS[k % len(COLOURS)]
+        n += points(ax, e, c, "I", lambda r: r.get("mu"), yerr=lambda r: r.get("mu_err"))
+        points(ins, e, c, "I", lambda r: r.get("z"), label=False)
+        m = e["mu_fit"]
+        if m["ok"] and i_all:
+            xs = geomspace(min(i_all), max(i_all))
+            us = [math.log(x) - math.log(m["i_sat"]) for x in xs]
+            ax.plot(xs, [m["level"] + (m["slope_lo"] if u < 0 else m["slope_hi"]) * u for u in us],
+                    color=c, linewidth=0.8)
+            ax.axvline(m["i_sat"], color=c, linewidth=0.5, linestyle=":")
+        t = e["transition"]
+        if t["ok"] and i_all:
+            xs = geomspace(min(i_all), max(i_all))
+            ins.plot(xs, [z_model(t, x) for x in xs], color=c, linewidth=0.8)
+            ins.axvline(t["i_c"], color=c, linewidth=0.5, linestyle=":")
+    ax.set_xlabel("I")
+    ax.set_ylabel("μ_eff = τ / P")
+    ax.set_title("Fig. 5a: effective friction (inset: coordination number)")
+    log_if_wide(ax, i_all)
+    ins.set_xscale("log")
+    ins.set_yscale("log")
+    ins.set_xlabel("I", fontsize=6)
+    ins.set_ylabel("z", fontsize=6)
+    ins.tick_params(labelsize=5)
+    empty_note(ax, n)
+    finish(fig, ax, path)
+
+
+def fig5b(engines, path):
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
+    n = 0
+    i_all = [x for x in all_values(engines, "I") if finite(x) and x > 0]
+    for k, e in enumerate(engines):
+        c = COLOURS[k % len(COLOURS)]
+        n += points(ax, e, c, "I", vs_eq7)
+        t = e["transition"]
+        if t["ok"] and i_all:
+            xs = geomspace(min(i_all), max(i_all))
+            # Eq. 9 divided by the density scaling: z(I) I / (6 beta).
+            ax.plot(xs, [z_model(t, x) * x / 6.0 for x in xs], color=c, linewidth=1.0,
+                    label=f'{e["name"]}: Eq. 9, β = 1')
+            b = e["beta"]
+            if b["ok"]:
+                ax.plot(xs, [z_model(t, x) * x / (6.0 * b["beta"]) for x in xs], color=c,
+                        linewidth=0.8, linestyle="--",
+                        label=f'{e["name"]}: fitted β = {b["beta"]:.3g} ± {b["beta_err"]:.2g}')
+    ax.set_xlabel("I")
+    ax.set_ylabel("v̄_s sqrt(ρ̄) / (ρ̄ − 1)")
+    ax.set_title("Fig. 5b: Eq. 7 scaling against I (inset: packing fraction)")
+    empty_note(ax, n)
+    phi_inset(ax, engines, (0.62, 0.1, 0.34, 0.3))
+    finish(fig, ax, path)
+
+
+FIGURES = {"fig2a": fig2a, "fig2b": fig2b, "fig3": fig3, "fig4": fig4, "fig5a": fig5a,
+           "fig5b": fig5b}
+
+
+def main(argv):
+    if len(argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(argv[1], encoding="utf-8") as f:
+        series = json.load(f)
+    out = argv[2]
+    os.makedirs(out, exist_ok=True)
+    engines = series["engines"]
+    for name in series["figures"]:
+        if name not in FIGURES:
+            print(f"plot_report.py: unknown figure '{name}'", file=sys.stderr)
+            return 2
+        FIGURES[name](engines, os.path.join(out, name + ".png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,56 @@
+#pragma once
+// Synthetic shear-cell trajectories with answers known in advance: a bed
+// between two square monolayer walls, a linear velocity profile with noise,
+// intruders sinking at set speeds, and wall forces with set means.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dembench/trajectory.hpp"
+#include "dembench/validation/observables.hpp"
+
+namespace dembench::validation::testing {
+
+struct SyntheticShear {
+  double d = 0.009;
+  double cells_x = 10, cells_z = 6;   // box in diameters
+  double bed_height_d = 15.0;          // wall surface to wall surface
+  long long bed_particles = 900;
+  double shear_rate = 20.0;            // 1/s, the answer
+  double velocity_noise = 0.02;        // m/s, white, per particle
+  // Transient: before t_transient the profile's slope is this many times larger.
+  double transient_factor = 1.0;
+  double t_transient = 0.0;
+  std::size_t frames = 200;
+  double frame_dt = 0.005;
+  double t0 = 0.0;                     // time of the first frame
+  int intruders = 8;
+  double sink_speed = 0.01;            // m/s, mean over intruders
+  double sink_spread = 0.1;            // relative sd of the per-intruder speeds
+  double position_noise_d = 0.05;      // white noise on intruder heights
+  double pressure = 78.0;              // Pa, mean of top and bottom
+  double tau_top = 30.0, tau_bottom = 28.0;
+  double force_noise = 0.05;           // relative, white
+  bool contacts = false;               // ring contact set, see make_shear_trajectory
+  double rho_light = 1300.0, rho_heavy = 2600.0;
+  std::uint64_t seed = 1;
+};
+
+// Contacts, when requested: every bed particle i touches bed particle i+1
+// (a ring) and intruder 0, with positive overlap, plus pairs (i, i+2) with
+// negative overlap and (i, wall) with zero overlap that must not count: z = 3.
+Trajectory make_shear_trajectory(const SyntheticShear& s);
+RunInfo info_for(const SyntheticShear& s);
+// The true per-intruder speeds of the last trajectory made with this seed.
+std::vector<double> intruder_speeds(const SyntheticShear& s);
+
+// A campaign's observables that obey the paper by construction: z(I) two
+// power laws (1/3, 1, I_c = 0.5), mu_eff saturating at I = 0.5, phi(0.5) =
+// 0.52, vbar_s from Eq. 9 with beta_true, three pressures so that gamma-bar
+// and I differ. With by_gbar, vbar_s depends on gamma-bar only, so the
+// I-collapse claim must fail.
+std::vector<Observables> paper_like_campaign(const std::string& engine, double beta_true,
+                                             bool by_gbar, std::uint64_t seed,
+                                             double noise = 0.02);
+
+}  // namespace dembench::validation::testing

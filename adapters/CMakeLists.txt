@@ -23,3 +23,4 @@ if(DEMBENCH_BUILD_TESTS)
     LIBS dembench::adapters tomlplusplus::tomlplusplus
     TIMEOUT 600)
 endif()
+add_subdirectory(verification)

@@ -1,5 +1,6 @@
-add_executable(dembench
-  main.cpp
+# The commands are a library so their logic (campaign runner, bench) can be
+# unit-tested; the executable is main() alone.
+add_library(dembench_cli STATIC
   cmd_engines.cpp
   cmd_check_case.cpp
   cmd_prepare.cpp
@@ -9,10 +10,19 @@ add_executable(dembench
   cmd_verify.cpp
   cmd_bench.cpp
   cmd_campaign.cpp
+  campaign_layout.cpp
+  campaign_runner.cpp
+  campaign_slurm.cpp
+  bench_runner.cpp
 )
-target_link_libraries(dembench PRIVATE dembench::adapters dembench::validation
-  dembench::common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(dembench PRIVATE DEMBENCH_SOURCE_DIR="${DEMBENCH_SOURCE_DIR}")
+target_include_directories(dembench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dembench_cli PUBLIC dembench::adapters dembench::validation dembench::verification
+  dembench::common CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(dembench_cli PRIVATE DEMBENCH_SOURCE_DIR="${DEMBENCH_SOURCE_DIR}")
+dembench_set_warnings(dembench_cli)
+
+add_executable(dembench main.cpp)
+target_link_libraries(dembench PRIVATE dembench_cli)
 dembench_set_warnings(dembench)
 
 if(DEMBENCH_BUILD_TESTS)
@@ -30,4 +40,22 @@ if(DEMBENCH_BUILD_TESTS)
   add_test(NAME cli.engines_finds_external_engines COMMAND dembench engines)
   set_tests_properties(cli.engines_finds_external_engines PROPERTIES LABELS engine
     PASS_REGULAR_EXPRESSION "liggghts +yes +[a-z]+ +3\\.8\\.0.*yade +yes +[a-z]+ +2023\\.02a")
+endif()
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(campaign_runner_tests physics
+    SOURCES tests/test_campaign_runner.cpp
+    LIBS dembench::common nlohmann_json::nlohmann_json
+    TIMEOUT 900)
+  target_compile_definitions(campaign_runner_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
+  add_dependencies(campaign_runner_tests dembench)
+
+  dembench_add_test(bench_tests unit
+    SOURCES tests/test_bench.cpp
+    LIBS dembench_cli)
+  add_test(NAME cli.bench_tiny_every_engine
+    COMMAND dembench bench --engines reference,liggghts,yade --sizes 1000 --steps 200 --repeats 1
+            -o ${CMAKE_CURRENT_BINARY_DIR}/bench_tiny/bench.json)
+  set_tests_properties(cli.bench_tiny_every_engine PROPERTIES LABELS engine TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "reference .*liggghts .*yade ")
 endif()

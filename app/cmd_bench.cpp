@@ -1,13 +1,92 @@
+// dembench bench [--engines ...] [--sizes ...] [-o bench.json] [--check BASELINE.json]
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "bench_runner.hpp"
+#include "campaign_layout.hpp"
 #include "commands.hpp"
 #include "dembench/error.hpp"
+#include "dembench/subprocess.hpp"
 
 namespace dembench::cli {
 
+namespace {
+struct BenchArgs {
+  BenchOptions options;
+  std::string engines = "reference,liggghts,yade";
+  std::string output = "bench.json";
+  std::string check, from, plot;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string part; std::getline(ss, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
+  ProcessSpec spec;
+  spec.argv = {"python3", (std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py").string(),
+               json.string(), png.string()};
+  spec.log = png.string() + ".log";
+  spec.timeout = std::chrono::seconds(120);
+  const auto r = run_process(spec);
+  if (r.exit_code != 0)
+    throw Error(fmt::format("The bench plot could not be made; see {}:\n{}", spec.log.string(), tail_lines(spec.log, 10)));
+  std::filesystem::remove(spec.log);
+}
+}  // namespace
+
 void register_bench(CLI::App& app) {
-  auto* cmd = app.add_subcommand("bench", "Not available in this build yet.");
-  cmd->allow_extras();
-  cmd->callback([] {
-    throw NotAvailableError("'dembench bench' is not available in this build yet.");
+  auto a = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand(
+      "bench", "Per-step cost of each engine on the same replicated state (SPEC §10): particle-steps/s, "
+               "ratios to reference_dem, and the exponent of cost per step against N.");
+  cmd->add_option("--engines", a->engines, "Comma-separated engines");
+  cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',');
+  cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", a->options.threads, "Threads per engine")->check(CLI::PositiveNumber);
+  cmd->add_option("--ranks", a->options.ranks, "MPI ranks for LIGGGHTS")->check(CLI::PositiveNumber);
+  a->options.case_file = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml";
+  cmd->add_option("--case", a->options.case_file, "Tile case (its state is replicated in x and z)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", a->output, "Results JSON (schema in bench/README.md)");
+  cmd->add_option("--plot", a->plot, "PNG plot of cost per step against N (default: OUTPUT with .png)");
+  cmd->add_option("--from", a->from, "Re-use a results JSON instead of measuring (for --check)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--check", a->check, "Baseline JSON: fail when the scaling or the reference/LIGGGHTS "
+                                       "ratio misses it")->check(CLI::ExistingFile);
+  cmd->callback([a] {
+    BenchResult r;
+    if (!a->from.empty()) {
+      r = bench_from_json(nlohmann::json::parse(read_file(a->from)), a->from);
+    } else {
+      auto o = a->options;
+      o.engines = split(a->engines);
+      o.work_dir = std::filesystem::path(a->output).parent_path() / "bench.work";
+      if (o.work_dir.is_relative()) o.work_dir = std::filesystem::absolute(o.work_dir);
+      r = run_bench(o);
+      write_file_atomically(a->output, to_json(r).dump(2) + "\n");
+      const std::filesystem::path png = a->plot.empty() ? std::filesystem::path(a->output).replace_extension(".png")
+                                                         : std::filesystem::path(a->plot);
+      plot(a->output, png);
+      fmt::print("wrote {} and {}\n", a->output, png.string());
+    }
+    fmt::print("{}", format_bench_table(r));
+    fmt::print("(two cores, the second contended: thread and rank speed-ups here are noisy)\n");
+    if (!a->check.empty()) {
+      const auto failures = check_against_baseline(r, nlohmann::json::parse(read_file(a->check)));
+      for (const auto& f : failures) fmt::print("bench check FAILED: {}\n", f);
+      if (!failures.empty()) set_exit_code(kExitClaimsFailed);
+      else fmt::print("bench check passed against {}\n", a->check);
+    }
   });
 }
 

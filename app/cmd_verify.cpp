@@ -1,14 +1,106 @@
+// `dembench verify`: the Chung & Ooi (2011) impact tests (SPEC §9) on every
+// selected engine, against Hertz and rigid-body impact theory, with the
+// criteria of adapters/verification/criteria.toml.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
 #include "commands.hpp"
+#include "dembench/engine.hpp"
 #include "dembench/error.hpp"
+#include "dembench/verification/suite.hpp"
+
+namespace fs = std::filesystem;
 
 namespace dembench::cli {
 
+namespace {
+
+struct VerifyOptions {
+  std::string engines;
+  fs::path out_dir = "verification";
+  fs::path criteria;
+  std::vector<int> tests;
+  bool plots = true;
+  int timeout = 120;
+};
+
+std::vector<std::string> split_engines(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// Default: every registered engine that is installed and runnable.
+std::vector<std::string> installed_engines() {
+  std::vector<std::string> out;
+  for (const auto& info : engine_registry()) {
+    const auto a = info.factory()->probe();
+    if (a.found && a.runnable) out.push_back(info.name);
+    else fmt::print(stderr, "verify: skipping {}: {}\n", info.name, a.reason.empty() ? "not runnable" : a.reason);
+  }
+  return out;
+}
+
+void run_verify(const VerifyOptions& o) {
+  const fs::path root = DEMBENCH_SOURCE_DIR;
+  const fs::path criteria = o.criteria.empty() ? root / "adapters/verification/criteria.toml" : o.criteria;
+  const auto suite = verification::load_suite(criteria, root);
+  auto engines = o.engines.empty() ? installed_engines() : split_engines(o.engines);
+  if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
+  // reference first, so the *_vs_reference criteria have their baseline.
+  std::stable_partition(engines.begin(), engines.end(), [](const auto& e) { return e == "reference"; });
+  fs::create_directories(o.out_dir);
+  verification::RunSettings settings;
+  settings.out_dir = o.out_dir;
+  settings.timeout_seconds = o.timeout;
+  settings.only_tests = o.tests;
+  settings.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  const auto results = verification::run_suite(suite, engines, settings);
+  const fs::path json = o.out_dir / "verification.json";
+  verification::write_results_json(json, suite, results);
+  const std::string table = verification::format_table(results);
+  fmt::print("{}", table);
+  {
+    const fs::path txt = o.out_dir / "verification.txt";
+    const fs::path partial = txt.string() + ".partial";
+    std::ofstream(partial) << table;
+    fs::rename(partial, txt);
+  }
+  // The plots illustrate the table; without them the results still stand,
+  // so a failure to draw them is reported, not fatal.
+  if (o.plots) {
+    try {
+      for (const auto& png : verification::make_plots(json, o.out_dir / "plots", root)) fmt::print("plot: {}\n", png.string());
+    } catch (const Error& e) {
+      fmt::print(stderr, "verify: plots skipped: {}\n", e.what());
+    }
+  }
+  std::size_t failed = 0;
+  for (const auto& c : results.checks) failed += c.pass ? 0 : 1;
+  fmt::print("{} of {} checks pass; results in {}\n", results.checks.size() - failed, results.checks.size(), json.string());
+  if (failed > 0) set_exit_code(kExitClaimsFailed);
+}
+
+}  // namespace
+
 void register_verify(CLI::App& app) {
-  auto* cmd = app.add_subcommand("verify", "Not available in this build yet.");
-  cmd->allow_extras();
-  cmd->callback([] {
-    throw NotAvailableError("'dembench verify' is not available in this build yet.");
-  });
+  auto* cmd = app.add_subcommand("verify", "Chung & Ooi (2011) particle impact tests on each engine (SPEC §9).");
+  static VerifyOptions o;
+  cmd->add_option("--engines", o.engines, "Comma-separated engines (default: every installed one).");
+  cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/).");
+  cmd->add_option("--criteria", o.criteria, "Criteria file (default: adapters/verification/criteria.toml).");
+  cmd->add_option("--tests", o.tests, "Only these test numbers (1-8).")->delimiter(',');
+  cmd->add_option("--timeout", o.timeout, "Seconds allowed per engine run.");
+  cmd->add_flag("!--no-plots", o.plots, "Skip the matplotlib plots.");
+  cmd->callback([] { run_verify(o); });
 }
 
 }  // namespace dembench::cli

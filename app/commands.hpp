@@ -10,6 +10,7 @@ namespace dembench::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitSuiteError = 1;     // the suite itself failed (bad input, engine error)
 inline constexpr int kExitClaimsFailed = 3;   // checks ran; some paper claims not reproduced
+inline constexpr int kExitJobsFailed = 4;     // a campaign finished, some of its jobs failed
 
 // Commands that finish with a non-zero but non-error status set this.
 void set_exit_code(int code);

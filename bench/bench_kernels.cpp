@@ -105,8 +105,11 @@ void report(benchmark::State& st, const rdem::Simulation& sim) {
 
 void BM_FullStep(benchmark::State& st) {
   auto& sim = sheared(static_cast<int>(st.range(0)));
+  const long long r0 = sim.rebuilds();
   for (auto _ : st) sim.step();
   report(st, sim);
+  st.counters["steps/rebuild"] =
+      static_cast<double>(st.iterations()) / static_cast<double>(std::max(1LL, sim.rebuilds() - r0));
 }
 
 void BM_ContactKernel(benchmark::State& st) {

@@ -344,7 +344,8 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
   }
   plan.max_steps = pre + prod;
   plan.output_offset = pre;
-  if (o.write_output && prod > 0) {
+  // A step cap means a benchmark: loop timing only, no dumps (as reference_dem).
+  if (o.write_output && o.max_steps == 0 && prod > 0) {
     plan.frame_every = sh.output.frame_interval > 0.0 ? steps_for(sh.output.frame_interval, plan.dt)
                                                       : std::max(1LL, prod / 100);
     plan.wall_every = sh.output.wall_interval > 0.0 ? steps_for(sh.output.wall_interval, plan.dt)

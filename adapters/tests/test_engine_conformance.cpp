@@ -109,4 +109,4 @@ TEST_P(Conformance, DissimilarPairReturnsNominalRestitution) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::Values("reference", "liggghts", "yade"),
-                         [](const auto& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });

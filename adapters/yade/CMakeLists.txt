@@ -24,12 +24,21 @@ target_compile_definitions(dembench_adapter_yade PRIVATE ${HDF5_DEFINITIONS})
 dembench_set_warnings(dembench_adapter_yade)
 
 if(DEMBENCH_BUILD_TESTS)
-  dembench_add_test(yade_adapter_tests engine
+  # The converter needs no YADE: a unit test on a hand-written raw file.
+  dembench_add_test(yade_converter_tests unit
+    SOURCES tests/test_yade_converter.cpp
+    LIBS dembench::adapter_yade ${HDF5_C_LIBRARIES})
+  target_include_directories(yade_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(yade_converter_tests PRIVATE ${HDF5_DEFINITIONS})
+
+  # Against the real YADE (and reference_dem, for the shared state and the
+  # contact-time comparison).
+  dembench_add_test(yade_engine_tests engine
     SOURCES
-      tests/test_yade_converter.cpp
       tests/test_yade_collisions.cpp
+      tests/test_yade_errors.cpp
       tests/test_yade_shear.cpp
-    LIBS dembench::adapter_yade dembench::adapters nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+    LIBS dembench::adapter_yade dembench::adapters fmt::fmt
     TIMEOUT 600)
-  target_include_directories(yade_adapter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+  target_include_directories(yade_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -198,6 +198,7 @@ void append_rows(hid_t dataset, hid_t mem_type, const void* data, hsize_t rows, 
   if (rows == 0) return;
   Handle space(H5Dget_space(dataset), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1) w.fail(object, "is not an extendible array");
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   std::vector<hsize_t> start(dims.size(), 0);
@@ -232,6 +233,7 @@ void read_rows(hid_t parent, const char* path, hid_t mem_type, void* out, hsize_
   if (count == 0) return;
   Handle fspace(H5Dget_space(ds.get()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(fspace.get());
+  if (rank < 1) w.fail(fmt::format("dataset '{}'", path), "is not an array");
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(fspace.get(), dims.data(), nullptr);
   if (first + count > dims[0]) w.fail(fmt::format("dataset '{}'", path), "is shorter than its index says");

@@ -5,6 +5,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,9 +77,14 @@ Child spawn(const std::vector<std::string>& argv, const std::filesystem::path& w
   cenv.push_back(nullptr);
   const std::string exe_s = exe.string();
   const std::string dir_s = work_dir.string();
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw EngineError(fmt::format("fork() failed: {}.", std::strerror(errno)));
   if (pid == 0) {
+    // Die with the parent: a campaign killed mid-job must not leave an engine
+    // writing into a job folder that the rerun is about to redo.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(125);  // the parent died before prctl
     setpgid(0, 0);
     if (!dir_s.empty() && chdir(dir_s.c_str()) != 0) _exit(126);
     const int devnull = open("/dev/null", O_RDONLY);
@@ -140,11 +146,7 @@ ProcessResult run_process(const ProcessSpec& spec) {
     throw;
   }
   close(fd);
-  auto r = wait_for(child.pid, spec.timeout, start);
-  if (r.exit_code == 127 && !r.timed_out && !r.signalled) {
-    // exec failed in the child; found on PATH but not executable
-  }
-  return r;
+  return wait_for(child.pid, spec.timeout, start);
 }
 
 std::optional<std::string> capture_output(const std::vector<std::string>& argv,

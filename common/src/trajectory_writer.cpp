@@ -1,6 +1,7 @@
 // Writer of the common trajectory (docs/trajectory_schema.md). Frames are
 // appended as they come so an engine never holds a whole run in memory; the
 // file only gets its final name in close(), so a killed run leaves NAME.partial.
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -114,12 +115,17 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, Trajectory
     h5::write_attr_strings(g.get(), "material_names", p.material_names, w);
   }
   const hsize_t n = m.n;
+  // About 256 KiB per chunk: one frame of a shear cell, thousands of frames
+  // of a two-body collision (one tiny chunk per frame made those slow).
+  const hsize_t frames_per_chunk = std::max<hsize_t>(1, (256 * 1024) / (24 * std::max<hsize_t>(n, 1)));
   m.frames = h5::create_group(root, "frames", w);
-  m.time = h5::create_extendible(m.frames.get(), "time", H5T_IEEE_F64LE, {}, 256, false, w);
-  m.position = h5::create_extendible(m.frames.get(), "position", H5T_IEEE_F64LE, {n, 3}, 1, true, w);
-  m.velocity = h5::create_extendible(m.frames.get(), "velocity", H5T_IEEE_F64LE, {n, 3}, 1, true, w);
-  m.angvel = h5::create_extendible(m.frames.get(), "angular_velocity", H5T_IEEE_F64LE, {n, 3}, 1,
-                                   true, w);
+  m.time = h5::create_extendible(m.frames.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
+  m.position = h5::create_extendible(m.frames.get(), "position", H5T_IEEE_F64LE, {n, 3},
+                                     frames_per_chunk, true, w);
+  m.velocity = h5::create_extendible(m.frames.get(), "velocity", H5T_IEEE_F64LE, {n, 3},
+                                     frames_per_chunk, true, w);
+  m.angvel = h5::create_extendible(m.frames.get(), "angular_velocity", H5T_IEEE_F64LE, {n, 3},
+                                   frames_per_chunk, true, w);
   m.contacts = h5::create_group(root, "contacts", w);
   m.offset = h5::create_extendible(m.contacts.get(), "offset", H5T_STD_I64LE, {}, 256, false, w);
   const long long zero = 0;

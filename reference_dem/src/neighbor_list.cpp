@@ -65,6 +65,7 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
     const std::int32_t cy = clamp_index((p.y[i] - y_lo_) * inv_wy_, ny_);
     const std::int32_t cz = clamp_index((p.z[i] - z_lo_) * inv_wz_, nz_);
     // y slowest, then z, then x: rows of the bed stay together in memory.
+    // (A Morton numbering measured no faster here, at 1e4 and 1e5.)
     const std::int32_t c = (cy * nz_ + cz) * nx_ + cx;
     cell_of_[static_cast<std::size_t>(i)] = c;
     ++start_[static_cast<std::size_t>(c) + 1];
@@ -130,12 +131,15 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
     }
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin;
     const bool wall_i = p.group[i] != 0;
+    // Each pair once: from the lower of the two cells, or within a cell
+    // from the lower particle. The pair's row is i's, whichever index is lower.
     for (const std::int32_t nc : cells) {
+      if (nc < c) continue;
       const std::int32_t b = start[static_cast<std::size_t>(nc)];
       const std::int32_t e = start[static_cast<std::size_t>(nc) + 1];
       for (std::int32_t k = b; k < e; ++k) {
         const std::int32_t j = sorted[static_cast<std::size_t>(k)];
-        if (j <= i) continue;
+        if (nc == c && j <= i) continue;
         if (wall_i && p.group[j] != 0) continue;
         double dx = xi - p.x[j];
         const double dy = yi - p.y[j];

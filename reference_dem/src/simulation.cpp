@@ -59,7 +59,7 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
 
   const std::size_t n = particles.size();
   for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_,
-                  &tz_, &rad_, &mass_, &inv_mass_, &inv_inertia_, &x0_, &y0_, &z0_})
+                  &tz_, &rad_, &mass_, &x0_, &y0_, &z0_})
     v->assign(n, 0.0);
   mat_.assign(n, 0);
   group_.assign(n, 0);
@@ -109,12 +109,37 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
     for (std::size_t i = 0; i < n; ++i)
       if (group_[i] == kTop) mass_[i] = top_mass_ / static_cast<double>(top_count);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    inv_mass_[i] = 1.0 / mass_[i];
-    inv_inertia_[i] = 1.0 / (0.4 * mass_[i] * rad_[i] * rad_[i]);
-  }
+  pair_coef_.resize(nm * nm);
+  for (std::size_t k = 0; k < nm * nm; ++k)
+    pair_coef_[k] = law::hertz_coefficients(pair_yeff_[k], pair_geff_[k], beta_);
+  refresh_derived_arrays();
   set_top_wall(cfg_.top_mode, cfg_.top_vx);
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
+}
+
+void Simulation::set_gravity(GravityMode mode) {
+  cfg_.gravity = mode;
+  refresh_derived_arrays();
+}
+
+void Simulation::refresh_derived_arrays() {
+  const auto n = x_.size();
+  move_inv_mass_.assign(n, 0.0);
+  move_inv_inertia_.assign(n, 0.0);
+  contact_inv_mass_.assign(n, 0.0);
+  gravity_fy_.assign(n, 0.0);
+  top_slots_.clear();
+  const bool all = cfg_.gravity == GravityMode::all;
+  const bool any = cfg_.gravity != GravityMode::none;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t g = group_[i];
+    if (g != kFrozen) contact_inv_mass_[i] = 1.0 / mass_[i];
+    if (g == kTop) top_slots_.push_back(static_cast<std::int32_t>(i));
+    if (g != kFree) continue;
+    move_inv_mass_[i] = 1.0 / mass_[i];
+    move_inv_inertia_[i] = 1.0 / (0.4 * mass_[i] * rad_[i] * rad_[i]);
+    if (any && (all || intruder_[i])) gravity_fy_[i] = -mass_[i] * cfg_.g;
+  }
 }
 
 void Simulation::set_top_wall(TopWallMode mode, double vx) {
@@ -145,63 +170,113 @@ void Simulation::step(bool record_contacts) {
   ++step_;
 }
 
+namespace {
+
+// Half kick and drift of every particle; walls have zero inverses. Written
+// with restrict pointers over a slot range so it vectorises and threads.
+struct KickArrays {
+  double* __restrict x;
+  double* __restrict y;
+  double* __restrict z;
+  double* __restrict vx;
+  double* __restrict vy;
+  double* __restrict vz;
+  double* __restrict wx;
+  double* __restrict wy;
+  double* __restrict wz;
+  const double* __restrict fx;
+  const double* __restrict fy;
+  const double* __restrict fz;
+  const double* __restrict tx;
+  const double* __restrict ty;
+  const double* __restrict tz;
+  const double* __restrict im;
+  const double* __restrict ii;
+};
+
+void kick(const KickArrays& a, std::int64_t lo, std::int64_t hi, double dtf) {
+  double* __restrict vx = a.vx;
+  double* __restrict vy = a.vy;
+  double* __restrict vz = a.vz;
+  double* __restrict wx = a.wx;
+  double* __restrict wy = a.wy;
+  double* __restrict wz = a.wz;
+  for (std::int64_t i = lo; i < hi; ++i) {
+    const double dtfm = dtf * a.im[i];
+    vx[i] += dtfm * a.fx[i];
+    vy[i] += dtfm * a.fy[i];
+    vz[i] += dtfm * a.fz[i];
+    const double dti = dtf * a.ii[i];
+    wx[i] += dti * a.tx[i];
+    wy[i] += dti * a.ty[i];
+    wz[i] += dti * a.tz[i];
+  }
+}
+
+void drift(const KickArrays& a, std::int64_t lo, std::int64_t hi, double dt) {
+  double* __restrict x = a.x;
+  double* __restrict y = a.y;
+  double* __restrict z = a.z;
+  for (std::int64_t i = lo; i < hi; ++i) {
+    x[i] += dt * a.vx[i];
+    y[i] += dt * a.vy[i];
+    z[i] += dt * a.vz[i];
+  }
+}
+
+template <class F>
+void over_slots(int threads, std::int64_t n, F&& f) {
+  if (threads <= 1) {
+    f(0, n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    f(n * t / nt, n * (t + 1) / nt);
+  }
+}
+
+}  // namespace
+
 void Simulation::initial_integrate() {
   const double dt = cfg_.dt;
   const double dtf = 0.5 * dt;
   if (cfg_.top_mode == TopWallMode::free_y) top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
-  const double tvx = cfg_.top_vx;
-  const double tvy = top_vy_;
-  const auto n = x_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t g = group_[i];
-    if (g == kFree) {
-      const double dtfm = dtf * inv_mass_[i];
-      vx_[i] += dtfm * fx_[i];
-      vy_[i] += dtfm * fy_[i];
-      vz_[i] += dtfm * fz_[i];
-      x_[i] += dt * vx_[i];
-      y_[i] += dt * vy_[i];
-      z_[i] += dt * vz_[i];
-      const double dti = dtf * inv_inertia_[i];
-      wx_[i] += dti * tx_[i];
-      wy_[i] += dti * ty_[i];
-      wz_[i] += dti * tz_[i];
-    } else if (g == kTop) {
-      vx_[i] = tvx;
-      vy_[i] = tvy;
-      vz_[i] = 0.0;
-      x_[i] += dt * tvx;
-      y_[i] += dt * tvy;
-    }
+  // The top wall's particles move with the body's velocity; with zero
+  // integration inverses, the one loop moves them and leaves the frozen
+  // ones at rest.
+  for (const std::int32_t i : top_slots_) {
+    vx_[static_cast<std::size_t>(i)] = cfg_.top_vx;
+    vy_[static_cast<std::size_t>(i)] = top_vy_;
+    vz_[static_cast<std::size_t>(i)] = 0.0;
   }
-  top_pos_[0] += dt * tvx;
-  top_pos_[1] += dt * tvy;
+  const KickArrays a{x_.data(),  y_.data(),  z_.data(),  vx_.data(), vy_.data(), vz_.data(),
+                     wx_.data(), wy_.data(), wz_.data(), fx_.data(), fy_.data(), fz_.data(),
+                     tx_.data(), ty_.data(), tz_.data(), move_inv_mass_.data(),
+                     move_inv_inertia_.data()};
+  over_slots(cfg_.threads, static_cast<std::int64_t>(x_.size()), [&](std::int64_t lo, std::int64_t hi) {
+    kick(a, lo, hi, dtf);
+    drift(a, lo, hi, dt);
+  });
+  top_pos_[0] += dt * cfg_.top_vx;
+  top_pos_[1] += dt * top_vy_;
 }
 
 void Simulation::final_integrate() {
   const double dtf = 0.5 * cfg_.dt;
-  const auto n = x_.size();
+  const KickArrays a{x_.data(),  y_.data(),  z_.data(),  vx_.data(), vy_.data(), vz_.data(),
+                     wx_.data(), wy_.data(), wz_.data(), fx_.data(), fy_.data(), fz_.data(),
+                     tx_.data(), ty_.data(), tz_.data(), move_inv_mass_.data(),
+                     move_inv_inertia_.data()};
+  over_slots(cfg_.threads, static_cast<std::int64_t>(x_.size()),
+             [&](std::int64_t lo, std::int64_t hi) { kick(a, lo, hi, dtf); });
   double fy_top = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t g = group_[i];
-    if (g == kFree) {
-      const double dtfm = dtf * inv_mass_[i];
-      vx_[i] += dtfm * fx_[i];
-      vy_[i] += dtfm * fy_[i];
-      vz_[i] += dtfm * fz_[i];
-      const double dti = dtf * inv_inertia_[i];
-      wx_[i] += dti * tx_[i];
-      wy_[i] += dti * ty_[i];
-      wz_[i] += dti * tz_[i];
-    } else if (g == kTop) {
-      fy_top += fy_[i];
-    }
-  }
+  for (const std::int32_t i : top_slots_) fy_top += fy_[static_cast<std::size_t>(i)];
   top_fy_ = fy_top;
   if (cfg_.top_mode == TopWallMode::free_y) {
     top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
-    for (std::size_t i = 0; i < n; ++i)
-      if (group_[i] == kTop) vy_[i] = top_vy_;
+    for (const std::int32_t i : top_slots_) vy_[static_cast<std::size_t>(i)] = top_vy_;
   }
 }
 
@@ -209,16 +284,23 @@ bool Simulation::needs_rebuild() {
   const double lim = 0.25 * cfg_.skin * cfg_.skin;
   const auto n = x_.size();
   double worst = 0.0;
-  bool nan = false;
+  double sum = 0.0;  // NaN-sticky, unlike max
+  const double* x = x_.data();
+  const double* y = y_.data();
+  const double* z = z_.data();
+  const double* x0 = x0_.data();
+  const double* y0 = y0_.data();
+  const double* z0 = z0_.data();
+#pragma omp simd reduction(max : worst) reduction(+ : sum)
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x_[i] - x0_[i];
-    const double dy = y_[i] - y0_[i];
-    const double dz = z_[i] - z0_[i];
+    const double dx = x[i] - x0[i];
+    const double dy = y[i] - y0[i];
+    const double dz = z[i] - z0[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
-    nan = nan || (d2 != d2);
-    worst = std::max(worst, d2);
+    sum += d2;
+    worst = worst > d2 ? worst : d2;
   }
-  if (nan) {
+  if (!std::isfinite(sum)) {
     for (std::size_t i = 0; i < n; ++i) {
       if (std::isfinite(x_[i]) && std::isfinite(y_[i]) && std::isfinite(z_[i])) continue;
       std::ostringstream msg;
@@ -234,7 +316,7 @@ bool Simulation::needs_rebuild() {
 void Simulation::permute(const std::vector<std::int32_t>& order) {
   std::vector<double> tmp;
   for (auto* v : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_,
-                  &tz_, &rad_, &mass_, &inv_mass_, &inv_inertia_})
+                  &tz_, &rad_, &mass_})
     apply_order(*v, order, tmp);
   std::vector<std::uint8_t> tmp8;
   apply_order(mat_, order, tmp8);
@@ -244,6 +326,7 @@ void Simulation::permute(const std::vector<std::int32_t>& order) {
   apply_order(input_of_slot_, order, tmp32);
   for (std::size_t k = 0; k < order.size(); ++k)
     slot_of_input_[static_cast<std::size_t>(input_of_slot_[k])] = static_cast<std::int32_t>(k);
+  refresh_derived_arrays();
 }
 
 void Simulation::rebuild() {
@@ -274,7 +357,7 @@ void Simulation::rebuild() {
       }
   }
   const double cell = 2.0 * rmax_ + cfg_.skin;
-  CellGrid grid;
+  CellGrid& grid = grid_;
   ParticleView view{x_.data(), y_.data(), z_.data(), rad_.data(), group_.data(), n};
   grid.assign(view, dom, cell);
   if (cfg_.reorder) {
@@ -284,19 +367,12 @@ void Simulation::rebuild() {
   }
   build_neighbor_list(view, dom, grid, cfg_.skin, list_);
   for (const auto& c : carried) {
-    std::int32_t sa = slot_of_input_[static_cast<std::size_t>(c.a)];
-    std::int32_t sb = slot_of_input_[static_cast<std::size_t>(c.b)];
-    // History is i's displacement relative to j; swapping roles flips it.
-    const double sign = sa < sb ? 1.0 : -1.0;
-    if (sa > sb) std::swap(sa, sb);
-    for (std::int32_t k = list_.offset[static_cast<std::size_t>(sa)];
-         k < list_.offset[static_cast<std::size_t>(sa) + 1]; ++k) {
-      auto& e = list_.entries[static_cast<std::size_t>(k)];
-      if (e.j == sb) {
-        for (int q = 0; q < 3; ++q) e.shear[q] = sign * c.s[q];
-        break;
-      }
-    }
+    double sign = 1.0;
+    const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
+                                      slot_of_input_[static_cast<std::size_t>(c.b)], sign);
+    // History is the row particle's displacement relative to the other.
+    if (k >= 0)
+      for (int q = 0; q < 3; ++q) list_.entries[static_cast<std::size_t>(k)].shear[q] = sign * c.s[q];
   }
   x0_ = x_;
   y0_ = y_;
@@ -304,15 +380,15 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
-template <bool Record>
+template <bool Record, bool UpdateHistory>
 void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, double* fy,
-                            double* fz, double* tx, double* ty, double* tz, bool update_history,
+                            double* fz, double* tx, double* ty, double* tz,
                             std::vector<ContactRecord>* records, int* bad) {
   const double dt = cfg_.dt;
-  const double lx = cfg_.lx, inv_lx = 1.0 / cfg_.lx;
-  const double lz = cfg_.lz, inv_lz = 1.0 / cfg_.lz;
-  const bool px = cfg_.periodic_x, pz = cfg_.periodic_z;
-  const double beta = beta_;
+  // A non-periodic axis gets inverse length 0: the minimum image is then a
+  // no-op, and the loop has no branch on periodicity.
+  const double lx = cfg_.lx, inv_lx = cfg_.periodic_x ? 1.0 / cfg_.lx : 0.0;
+  const double lz = cfg_.lz, inv_lz = cfg_.periodic_z ? 1.0 / cfg_.lz : 0.0;
   const double blow = cfg_.blowup_overlap_fraction;
   const auto nm = static_cast<std::size_t>(nmat_);
   const double* x = x_.data();
@@ -325,16 +401,15 @@ void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, do
   const double* wy = wy_.data();
   const double* wz = wz_.data();
   const double* rad = rad_.data();
-  const double* mass = mass_.data();
-  const std::uint8_t* grp = group_.data();
+  const double* cim = contact_inv_mass_.data();
   const std::uint8_t* mat = mat_.data();
+  const law::HertzCoefficients* coef = pair_coef_.data();
   const std::int32_t* off = list_.offset.data();
   NeighborEntry* ent = list_.entries.data();
   int local_bad = 0;
   for (std::int32_t i = begin; i < end; ++i) {
     const double xi = x[i], yi = y[i], zi = z[i];
-    const double ri = rad[i], mi = mass[i];
-    const bool frozen_i = grp[i] == kFrozen;
+    const double ri = rad[i], cimi = cim[i];
     const std::size_t mrow = mat[i] * nm;
     const double wi[3] = {wx[i], wy[i], wz[i]};
     double fxi = 0, fyi = 0, fzi = 0, txi = 0, tyi = 0, tzi = 0;
@@ -344,8 +419,8 @@ void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, do
       double dx = xi - x[j];
       const double dy = yi - y[j];
       double dz = zi - z[j];
-      if (px) dx = minimum_image(dx, lx, inv_lx);
-      if (pz) dz = minimum_image(dz, lz, inv_lz);
+      dx = minimum_image(dx, lx, inv_lx);
+      dz = minimum_image(dz, lz, inv_lz);
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rj = rad[j];
       const double radsum = ri + rj;
@@ -354,12 +429,15 @@ void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, do
         continue;
       }
       const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
+      // 1/r, R* = r_i r_j/(r_i + r_j) and m* = 1/(1/m_i + 1/m_j) from one division
+      const double cimsum = cimi + cim[j];
+      const double inv = 1.0 / (radsum * cimsum * r);
+      const double rinv = radsum * cimsum * inv;
+      const double reff = ri * rj * cimsum * r * inv;
+      const double meff = radsum * r * inv;
       const double n[3] = {dx * rinv, dy * rinv, dz * rinv};
       const double overlap = radsum - r;
-      const double reff = law::effective_radius(ri, rj);
       local_bad |= overlap > blow * reff ? 1 : 0;
-      const double meff = law::effective_mass(mi, mass[j], frozen_i, grp[j] == kFrozen);
       const std::size_t pm = mrow + mat[j];
       const double vr[3] = {vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]};
       const double wj[3] = {wx[j], wy[j], wz[j]};
@@ -368,11 +446,10 @@ void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, do
       double vt[3];
       double vn;
       law::contact_tangential_velocity(vr, n, wi, wj, ci, cj, vt, &vn);
-      const law::NormalForce nf =
-          law::hertz_normal(pair_yeff_[pm], pair_geff_[pm], beta, reff, meff, overlap, vn);
+      const law::NormalForce nf = law::hertz_normal(coef[pm], reff, meff, overlap, vn);
       double ft[3];
       law::tangential_history(e.shear, n, vt, dt, nf.kt, nf.gamma_t, pair_mu_[pm], nf.fn,
-                              update_history, ft);
+                              UpdateHistory, ft);
       const double f0 = nf.fn * n[0] + ft[0];
       const double f1 = nf.fn * n[1] + ft[1];
       const double f2 = nf.fn * n[2] + ft[2];
@@ -412,11 +489,27 @@ void Simulation::force_rows(std::int32_t begin, std::int32_t end, double* fx, do
   *bad |= local_bad;
 }
 
+void Simulation::rows(std::int32_t lo, std::int32_t hi, double* fx, double* fy, double* fz,
+                      double* tx, double* ty, double* tz, bool update_history,
+                      std::vector<ContactRecord>* records, int* bad) {
+  if (records) {
+    if (update_history)
+      force_rows<true, true>(lo, hi, fx, fy, fz, tx, ty, tz, records, bad);
+    else
+      force_rows<true, false>(lo, hi, fx, fy, fz, tx, ty, tz, records, bad);
+  } else if (update_history) {
+    force_rows<false, true>(lo, hi, fx, fy, fz, tx, ty, tz, nullptr, bad);
+  } else {
+    force_rows<false, false>(lo, hi, fx, fy, fz, tx, ty, tz, nullptr, bad);
+  }
+}
+
 void Simulation::compute_forces(bool update_history, bool record) {
   const auto n = x_.size();
   const int nt = cfg_.threads;
+  // Body forces first (gravity in y), then the contacts add to them.
   std::fill(fx_.begin(), fx_.end(), 0.0);
-  std::fill(fy_.begin(), fy_.end(), 0.0);
+  std::copy(gravity_fy_.begin(), gravity_fy_.end(), fy_.begin());
   std::fill(fz_.begin(), fz_.end(), 0.0);
   std::fill(tx_.begin(), tx_.end(), 0.0);
   std::fill(ty_.begin(), ty_.end(), 0.0);
@@ -425,12 +518,8 @@ void Simulation::compute_forces(bool update_history, bool record) {
   int bad = 0;
   const auto ni = static_cast<std::int32_t>(n);
   if (nt == 1) {
-    if (record)
-      force_rows<true>(0, ni, fx_.data(), fy_.data(), fz_.data(), tx_.data(), ty_.data(),
-                       tz_.data(), update_history, &contacts_, &bad);
-    else
-      force_rows<false>(0, ni, fx_.data(), fy_.data(), fz_.data(), tx_.data(), ty_.data(),
-                        tz_.data(), update_history, nullptr, &bad);
+    rows(0, ni, fx_.data(), fy_.data(), fz_.data(), tx_.data(), ty_.data(), tz_.data(), update_history,
+         record ? &contacts_ : nullptr, &bad);
   } else {
     // Each thread owns a contiguous block of rows (balanced by pair count)
     // and its own force buffer; the buffers are summed in thread order, so a
@@ -458,12 +547,8 @@ void Simulation::compute_forces(bool update_history, bool record) {
       recs.clear();
       const std::int32_t lo = bounds[static_cast<std::size_t>(t)];
       const std::int32_t hi = bounds[static_cast<std::size_t>(t) + 1];
-      if (record)
-        force_rows<true>(lo, hi, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n,
-                         update_history, &recs, &bads[t % 256]);
-      else
-        force_rows<false>(lo, hi, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n,
-                          update_history, nullptr, &bads[t % 256]);
+      rows(lo, hi, b, b + n, b + 2 * n, b + 3 * n, b + 4 * n, b + 5 * n, update_history,
+           record ? &recs : nullptr, &bads[t % 256]);
 #pragma omp barrier
       double* out[6] = {fx_.data(), fy_.data(), fz_.data(), tx_.data(), ty_.data(), tz_.data()};
 #pragma omp for schedule(static)
@@ -473,7 +558,7 @@ void Simulation::compute_forces(bool update_history, bool record) {
           for (int q = 0; q < nt; ++q)
             s += thread_buffers_[static_cast<std::size_t>(q)][static_cast<std::size_t>(c) * n +
                                                               static_cast<std::size_t>(k)];
-          out[c][k] = s;
+          out[c][k] += s;  // onto the body forces already there
         }
       }
     }
@@ -482,13 +567,6 @@ void Simulation::compute_forces(bool update_history, bool record) {
       for (const auto& r : thread_records_) contacts_.insert(contacts_.end(), r.begin(), r.end());
   }
   if (bad) check_blow_up();
-  // Gravity after the contacts, as a body force on the chosen particles.
-  if (cfg_.gravity != GravityMode::none) {
-    const double g = cfg_.g;
-    const bool all = cfg_.gravity == GravityMode::all;
-    for (std::size_t i = 0; i < n; ++i)
-      if (group_[i] == kFree && (all || intruder_[i])) fy_[i] -= mass_[i] * g;
-  }
 }
 
 void Simulation::check_blow_up() {
@@ -589,7 +667,7 @@ double Simulation::kinetic_energy() const {
     if (group_[i] != kFree) continue;
     const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
     const double w2 = wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i];
-    e += 0.5 * mass_[i] * v2 + 0.5 * w2 / inv_inertia_[i];
+    e += 0.5 * mass_[i] * v2 + 0.5 * w2 * 0.4 * mass_[i] * rad_[i] * rad_[i];
   }
   return e;
 }
@@ -606,17 +684,12 @@ std::array<double, 3> Simulation::momentum() const {
 }
 
 std::array<double, 3> Simulation::shear_history(std::size_t a, std::size_t b) const {
-  std::int32_t sa = slot_of_input_.at(a);
-  std::int32_t sb = slot_of_input_.at(b);
-  const double sign = sa < sb ? 1.0 : -1.0;
-  if (sa > sb) std::swap(sa, sb);
   if (list_.offset.size() != x_.size() + 1) return {0.0, 0.0, 0.0};
-  for (std::int32_t k = list_.offset[static_cast<std::size_t>(sa)];
-       k < list_.offset[static_cast<std::size_t>(sa) + 1]; ++k) {
-    const auto& e = list_.entries[static_cast<std::size_t>(k)];
-    if (e.j == sb) return {sign * e.shear[0], sign * e.shear[1], sign * e.shear[2]};
-  }
-  return {0.0, 0.0, 0.0};
+  double sign = 1.0;
+  const std::int64_t k = list_.find(slot_of_input_.at(a), slot_of_input_.at(b), sign);
+  if (k < 0) return {0.0, 0.0, 0.0};
+  const auto& e = list_.entries[static_cast<std::size_t>(k)];
+  return {sign * e.shear[0], sign * e.shear[1], sign * e.shear[2]};
 }
 
 std::vector<std::array<std::int32_t, 2>> Simulation::neighbour_pairs() const {

@@ -45,6 +45,25 @@ TEST(ContactLaw, EffectiveRadiusAndMass) {
   EXPECT_DOUBLE_EQ(contact_radius(1.0, 0.02), 0.99);
 }
 
+TEST(ContactLaw, InverseMassFormMatchesTheFrozenRule) {
+  EXPECT_NEAR(effective_mass_from_inverse(1.0 / 2.0, 1.0 / 6.0), effective_mass(2.0, 6.0, false, false), 1e-15);
+  EXPECT_DOUBLE_EQ(effective_mass_from_inverse(1.0 / 2.0, 0.0), effective_mass(2.0, 6.0, false, true));
+}
+
+TEST(ContactLaw, KernelCoefficientsGiveTheSameLaw) {
+  const double y = 2.6e10, g = 1.1e10, r = 5e-3, m = 0.01, beta = damping_beta(0.7);
+  const HertzCoefficients c = hertz_coefficients(y, g, beta);
+  for (const double d : {1e-7, 1e-5, 3e-4})
+    for (const double vn : {-2.0, 0.0, 0.5}) {
+      const NormalForce a = hertz_normal(y, g, beta, r, m, d, vn);
+      const NormalForce b = hertz_normal(c, r, m, d, vn);
+      EXPECT_NEAR(b.fn, a.fn, 1e-13 * (std::fabs(a.fn) + a.kn * d));
+      EXPECT_NEAR(b.kt, a.kt, 1e-13 * a.kt);
+      EXPECT_NEAR(b.gamma_n, a.gamma_n, 1e-13 * a.gamma_n);
+      EXPECT_NEAR(b.gamma_t, a.gamma_t, 1e-13 * a.gamma_t);
+    }
+}
+
 TEST(ContactLaw, HertzNormalElasticPart) {
   const double y = 2.6e10, g = 1.1e10, r = 5e-3, m = 0.01, d = 1e-5;
   const auto f = hertz_normal(y, g, -0.2, r, m, d, 0.0);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <numeric>
 
 #include "dembench/case.hpp"
@@ -83,12 +84,20 @@ TEST(ShearQuick, LinearProfileLoadCarriedIntrudersSink) {
     vs.push_back(sum[static_cast<std::size_t>(b)] / cnt[static_cast<std::size_t>(b)]);
   }
   const Fit all = least_squares(ys, vs);
-  const Fit lower = least_squares({ys.begin(), ys.begin() + bins / 2}, {vs.begin(), vs.begin() + bins / 2});
-  const Fit upper = least_squares({ys.begin() + bins / 2, ys.end()}, {vs.begin() + bins / 2, vs.end()});
-  EXPECT_NEAR(lower.slope / all.slope, 1.0, 0.10);
-  EXPECT_NEAR(upper.slope / all.slope, 1.0, 0.10);
-  // The shear reaches across the gap (no localisation at one wall).
-  EXPECT_GT(all.slope, 0.3 * u / h);
+  for (int b = 0; b < bins; ++b)
+    std::cout << "profile: y - y_b = " << ys[static_cast<std::size_t>(b)] - y_b << " m, <v_x> = "
+              << vs[static_cast<std::size_t>(b)] << " m/s\n";
+  std::cout << "fit: gamma_dot = " << all.slope << " 1/s (U/h = " << u / h << ")\n";
+  // Linear: every bin lies within 10 % of the fitted velocity span from the
+  // fit (an S-shaped or localised profile does not).
+  const double span = all.slope * (hi - lo);
+  for (int b = 0; b < bins; ++b) {
+    const double fit = all.intercept + all.slope * ys[static_cast<std::size_t>(b)];
+    EXPECT_NEAR(vs[static_cast<std::size_t>(b)], fit, 0.10 * span) << "bin " << b;
+  }
+  // The shear spans the gap: the core's rate is near the nominal U / h.
+  EXPECT_GT(all.slope, 0.5 * u / h);
+  EXPECT_LT(all.slope, 1.5 * u / h);
 
   // Top wall: the mean force of the particles on it balances the load P A.
   const double area = sc.geometry.box_x * sc.geometry.box_z;

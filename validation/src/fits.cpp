@@ -31,18 +31,37 @@ double sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-LsqResult segment_lsq(const std::vector<double>& u, const std::vector<double>& v, double uc) {
-  const auto n = static_cast<Eigen::Index>(u.size());
-  Eigen::MatrixXd x(n, 3);
-  Eigen::VectorXd y(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double du = u[static_cast<std::size_t>(i)] - uc;
-    x(i, 0) = 1.0;
-    x(i, 1) = std::min(du, 0.0);
-    x(i, 2) = std::max(du, 0.0);
-    y(i) = v[static_cast<std::size_t>(i)];
+// Least squares of the continuous two-segment line at a fixed breakpoint,
+// through its 3x3 normal equations: the breakpoint search calls this
+// hundreds of times per fit and thousands of fits per bootstrap.
+struct SegmentFit {
+  Eigen::Vector3d coef = Eigen::Vector3d::Zero();
+  double sse = std::numeric_limits<double>::infinity();
+};
+
+SegmentFit segment_lsq(const std::vector<double>& u, const std::vector<double>& v, double uc) {
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double du = u[i] - uc;
+    const Eigen::Vector3d row(1.0, std::min(du, 0.0), std::max(du, 0.0));
+    ata.noalias() += row * row.transpose();
+    atb.noalias() += row * v[i];
   }
-  return least_squares(x, y);
+  SegmentFit f;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return f;
+  f.coef = ldlt.solve(atb);
+  // SSE from the residuals themselves: the normal-equation shortcut loses
+  // precision when the fit is nearly exact.
+  double sse = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const double du = u[i] - uc;
+    const double r = v[i] - f.coef(0) - f.coef(1) * std::min(du, 0.0) - f.coef(2) * std::max(du, 0.0);
+    sse += r * r;
+  }
+  f.sse = sse;
+  return f;
 }
 
 }  // namespace
@@ -56,7 +75,12 @@ LsqResult least_squares(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
   r.dof = static_cast<long>(x.rows() - x.cols());
   const double s2 = r.dof > 0 ? r.sse / static_cast<double>(r.dof) : 0.0;
   const Eigen::MatrixXd xtx = x.transpose() * x;
-  r.cov = s2 * xtx.completeOrthogonalDecomposition().pseudoInverse();
+  // Full rank (the usual case): a Cholesky solve; otherwise the pseudo-inverse.
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(xtx);
+  if (qr.rank() == x.cols() && ldlt.info() == Eigen::Success && ldlt.isPositive())
+    r.cov = s2 * ldlt.solve(Eigen::MatrixXd::Identity(x.cols(), x.cols()));
+  else
+    r.cov = s2 * xtx.completeOrthogonalDecomposition().pseudoInverse();
   return r;
 }
 
@@ -133,7 +157,7 @@ TwoSegmentFit fit_two_segment(const std::vector<double>& u, const std::vector<do
   const auto scan = [&](double a, double b, int steps) {
     for (int k = 0; k <= steps; ++k) {
       const double uc = a + (b - a) * static_cast<double>(k) / steps;
-      const LsqResult r = segment_lsq(u, v, uc);
+      const SegmentFit r = segment_lsq(u, v, uc);
       if (r.sse < best.sse) {
         best.ok = true;
         best.sse = r.sse;

@@ -490,6 +490,27 @@ pre{background:#f6f6f6;padding:0.5em;font-size:0.8em;overflow:auto}
   for (const auto& b : bench) h << bench_table(b);
 
   h << "<h2>Criteria</h2>\n<pre>" << html_escape(read_file(crit_path)) << "</pre>\n";
+  // Self-check for headless browsers (tests/test_report.cpp): records each
+  // figure's decoded width and its fraction of non-white pixels on the img
+  // element, so `chromium --dump-dom` shows whether every figure rendered.
+  h << R"(<script>
+(function () {
+  function check() {
+    document.querySelectorAll('.fig img').forEach(function (img) {
+      var c = document.createElement('canvas');
+      c.width = img.naturalWidth; c.height = img.naturalHeight;
+      var x = c.getContext('2d'); x.drawImage(img, 0, 0);
+      var d = x.getImageData(0, 0, c.width || 1, c.height || 1).data, n = 0;
+      for (var i = 0; i < d.length; i += 4) if (d[i] < 240 || d[i + 1] < 240 || d[i + 2] < 240) n++;
+      img.setAttribute('data-width', img.naturalWidth);
+      img.setAttribute('data-inked', (n / Math.max(1, d.length / 4)).toFixed(4));
+    });
+    document.body.setAttribute('data-figures-checked', 'yes');
+  }
+  if (document.readyState === 'complete') check(); else window.addEventListener('load', check);
+})();
+</script>
+)";
   h << "</body></html>\n";
   write_text_atomically(res.html, h.str());
 

@@ -108,7 +108,11 @@ Trajectory make_shear_trajectory(const SyntheticShear& s) {
       if (t.particles.kind[i] == ParticleKind::bed) {
         // Particles wander in x only, so the y-structure (and phi) is fixed.
         fr.position[i].x() = std::fmod(base[i].x() + rate * base[i].y() * elapsed, t.box.lx);
-        fr.velocity[i].x() = rate * base[i].y() + s.velocity_noise * n01(rng);
+        const double y = base[i].y(), mid = 0.5 * h;
+        const double profile = s.upper_shear_rate > 0.0 && y > mid
+                                   ? rate * mid + s.upper_shear_rate * (y - mid)
+                                   : rate * y;
+        fr.velocity[i].x() = profile + s.velocity_noise * n01(rng);
       } else if (t.particles.kind[i] == ParticleKind::wall_top) {
         fr.velocity[i].x() = rate * h;
       }

@@ -17,6 +17,9 @@ struct SyntheticShear {
   double bed_height_d = 15.0;          // wall surface to wall surface
   long long bed_particles = 900;
   double shear_rate = 20.0;            // 1/s, the answer
+  // When > 0, the profile's slope above mid-height (where the intruders sit)
+  // is this instead, continuous at mid-height: a localised shear band.
+  double upper_shear_rate = 0.0;
   double velocity_noise = 0.02;        // m/s, white, per particle
   // Transient: before t_transient the profile's slope is this many times larger.
   double transient_factor = 1.0;

@@ -146,6 +146,20 @@ TEST(Extract, FullGravityUsesTheLocalShearRate) {
   EXPECT_NEAR(i.value, l.value * s.d * std::sqrt(s.rho_light / o.value(dv::obs::pressure)), 1e-12);
 }
 
+TEST(Extract, LocalShearRateFollowsTheIntrudersBand) {
+  SyntheticShear s;
+  s.upper_shear_rate = 40.0;  // twice the lower half's 20 /s
+  auto info = dv::testing::info_for(s);
+  info.full_gravity = true;
+  const auto o = dv::extract(dv::testing::make_shear_trajectory(s), info, {});
+  const auto& l = o.at(dv::obs::shear_rate_local);
+  EXPECT_NEAR(l.value, 40.0, 4 * l.uncertainty + 0.02 * 40.0);
+  // The global fit averages the two halves.
+  EXPECT_LT(o.value(dv::obs::shear_rate), 35.0);
+  EXPECT_GT(o.value(dv::obs::shear_rate), 25.0);
+  EXPECT_NEAR(o.value(dv::obs::shear_rate_dimless), l.value * std::sqrt(s.d / 9.81), 1e-12);
+}
+
 TEST(Extract, JsonRoundTripKeepsEveryValue) {
   SyntheticShear s;
   s.contacts = true;

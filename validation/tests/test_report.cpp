@@ -43,6 +43,23 @@ fs::path make_campaign_dir(const std::string& name, bool shifted) {
   return dir;
 }
 
+// The project's criteria with fewer bootstrap resamples (quick in Debug).
+fs::path quick_criteria(const fs::path& dir) {
+  std::ifstream in(fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "criteria.toml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  for (const char* from : {"bootstrap = 1000", "bootstrap = 200"}) {
+    const auto at = text.find(from);
+    if (at != std::string::npos) text.replace(at, std::string(from).size(), "bootstrap = 40");
+  }
+  for (auto at = text.find("bootstrap = 200"); at != std::string::npos; at = text.find("bootstrap = 200"))
+    text.replace(at, 15, "bootstrap = 40");
+  const fs::path out = dir.parent_path() / (dir.filename().string() + "-criteria.toml");
+  std::ofstream(out) << text;
+  return out;
+}
+
 bool matplotlib_available() {
   const auto py = dv::plot_python();
   if (py.empty()) return false;
@@ -65,6 +82,7 @@ TEST(Report, FindsEveryObservablesFileAndFlagsDisagreement) {
   EXPECT_EQ(dv::find_observables(dir).size(), 144U);
   dv::ReportOptions opt;
   opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
   opt.figures = false;
   const auto r = dv::write_report(opt);
   EXPECT_EQ(r.runs, 144U);
@@ -84,6 +102,7 @@ TEST(Report, EmptyFolderIsASuiteError) {
   fs::create_directories(dir);
   dv::ReportOptions opt;
   opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
   EXPECT_THROW(dv::write_report(opt), dembench::Error);
 }
 
@@ -92,6 +111,7 @@ TEST(Report, EmbedsEveryFigure) {
   const fs::path dir = make_campaign_dir("report_plot", false);
   dv::ReportOptions opt;
   opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
   const auto r = dv::write_report(opt);
   EXPECT_FALSE(r.claims_failed()) << r.markdown_text;
   EXPECT_EQ(r.figures.size(), dv::report_figures().size());
@@ -99,4 +119,69 @@ TEST(Report, EmbedsEveryFigure) {
   EXPECT_EQ(count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), dv::report_figures().size());
   for (const auto& name : dv::report_figures())
     EXPECT_NE(html.find("id=\"" + name + "\""), std::string::npos) << name;
+}
+
+// The report renders in a real browser: headless Chromium loads the page,
+// the page's self-check records each figure's decoded width and inked
+// fraction in the DOM, and a screenshot must not be blank.
+TEST(Report, RendersInHeadlessChromium) {
+  const auto chromium = dembench::find_executable("chromium");
+  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (Debian package chromium)";
+  if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
+  const fs::path dir = make_campaign_dir("report_render", false);
+  dv::ReportOptions opt;
+  opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
+  const auto r = dv::write_report(opt);
+  const std::vector<std::string> flags{"--headless",        "--no-sandbox",
+                                       "--disable-gpu",     "--disable-background-networking",
+                                       "--no-first-run",    "--hide-scrollbars",
+                                       "--virtual-time-budget=10000",
+                                       "--user-data-dir=" + (dir / "chromium-profile").string()};
+  const std::string url = "file://" + fs::absolute(r.html).string();
+
+  dembench::ProcessSpec dom;
+  dom.argv = {chromium.string()};
+  dom.argv.insert(dom.argv.end(), flags.begin(), flags.end());
+  dom.argv.push_back("--dump-dom");
+  dom.argv.push_back(url);
+  dom.work_dir = dir;
+  dom.log = dir / "dom.log";
+  dom.timeout = std::chrono::seconds(120);
+  const auto dr = dembench::run_process(dom);
+  ASSERT_EQ(dr.exit_code, 0) << dembench::tail_lines(dom.log, 20);
+  const std::string html = slurp(dom.log);
+  ASSERT_NE(html.find("data-figures-checked=\"yes\""), std::string::npos)
+      << "the page's self-check did not run";
+  for (const auto& name : dv::report_figures()) {
+    const auto at = html.find("id=\"" + name + "\"");
+    ASSERT_NE(at, std::string::npos) << name;
+    const auto tag_end = html.find('>', html.find("<img", at));
+    const std::string tag = html.substr(at, tag_end - at);
+    const auto w = tag.find("data-width=\"");
+    const auto k = tag.find("data-inked=\"");
+    ASSERT_NE(w, std::string::npos) << name;
+    ASSERT_NE(k, std::string::npos) << name;
+    EXPECT_GT(std::stoi(tag.substr(w + 12)), 100) << name << " did not decode";
+    const double inked = std::stod(tag.substr(k + 12));
+    EXPECT_GT(inked, 0.02) << name << " is blank";
+    EXPECT_LT(inked, 0.9) << name << " is a solid block";
+  }
+
+  dembench::ProcessSpec shot = dom;
+  shot.argv = {chromium.string()};
+  shot.argv.insert(shot.argv.end(), flags.begin(), flags.end());
+  shot.argv.push_back("--window-size=1400,5000");
+  shot.argv.push_back("--screenshot=" + (dir / "screenshot.png").string());
+  shot.argv.push_back(url);
+  shot.log = dir / "screenshot.log";
+  ASSERT_EQ(dembench::run_process(shot).exit_code, 0) << dembench::tail_lines(shot.log, 20);
+  ASSERT_TRUE(fs::exists(dir / "screenshot.png"));
+  const auto verdict = dembench::capture_output(
+      {dv::plot_python().string(),
+       (fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "tests" / "check_screenshot.py").string(),
+       (dir / "screenshot.png").string()});
+  ASSERT_TRUE(verdict.has_value());
+  EXPECT_NE(verdict->find("not-blank"), std::string::npos) << *verdict;
+  EXPECT_EQ(verdict->find("Traceback"), std::string::npos) << *verdict;
 }

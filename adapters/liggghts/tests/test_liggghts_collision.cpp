@@ -144,6 +144,10 @@ TEST_P(LiggghtsCollision, AgreesWithReferenceDem) {
   // Same law, same integrator: rebound velocities to 1e-6 relative, contact
   // time within one time step.
   const double scale = std::max(s.frames[0].velocity[0].norm(), s.frames[0].velocity[1].norm());
+  std::printf("%s vs reference: rebound velocity differs by %.2e and %.2e of the impact speed; "
+              "contact %lld vs %lld steps\n",
+              GetParam(), (l.va - r.va).norm() / scale, (l.vb - r.vb).norm() / scale,
+              l.contact_frames, r.contact_frames);
   EXPECT_NEAR(l.va.x(), r.va.x(), 1e-6 * scale);
   EXPECT_NEAR(l.vb.x(), r.vb.x(), 1e-6 * scale);
   EXPECT_LE(std::abs(l.contact_frames - r.contact_frames), 1);

@@ -1,119 +1,28 @@
-// The quick shear case end to end through LIGGGHTS, at one and two MPI ranks,
-// with its strains shortened so the test stays short: the trajectory must
-// validate, the core's velocity profile be linear, the top wall carry the set
-// load, and the intruders sink once gravity acts on them.
+// The quick shear case end to end through LIGGGHTS from the shared state of
+// prepare_shear_state, at one and two MPI ranks, with its strains shortened
+// so the test stays short: the trajectory must validate, the core's velocity
+// profile be linear, the top wall carry the set load, and the intruders sink
+// once gravity acts on them. A constant-volume run must freeze the gap.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <numeric>
-#include <random>
 
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
-#include "dembench/error.hpp"
+#include "dembench/reference_prepare.hpp"
 #include "dembench/trajectory.hpp"
 
 namespace dembench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::int32_t material_index(const std::vector<std::string>& names, const std::string& name) {
-  return static_cast<std::int32_t>(std::find(names.begin(), names.end(), name) - names.begin());
-}
-
-// A small uncompacted state: square wall monolayers with fins, and bed
-// particles on a face-centred lattice between them (the pre-shear compacts
-// it under the loaded top wall). Stands in for `dembench prepare`, which
-// belongs to the reference engine's issue.
-State lattice_state(const Case& c) {
-  const auto& g = c.shear.geometry;
-  const double d = g.diameter;
-  const double dw = g.wall_sphere_diameter > 0.0 ? g.wall_sphere_diameter : d;
-  const double lx = g.box_x, lz = g.box_z;
-  State s;
-  s.box.lx = lx;
-  s.box.lz = lz;
-  auto& p = s.particles;
-  for (const auto& [name, m] : c.materials) p.material_names.push_back(name);
-  const auto wall_mat = material_index(p.material_names, c.shear.particles.wall_material);
-  const auto bed_mat = material_index(p.material_names, c.shear.particles.bed_material);
-  const auto intr_mat = material_index(p.material_names, c.shear.particles.intruder_material);
-  Frame f;
-  auto add = [&](ParticleKind k, std::int32_t mat, double r, Vec3 x) {
-    p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-    p.kind.push_back(k);
-    p.radius.push_back(r);
-    p.material.push_back(mat);
-    p.density.push_back(c.materials.at(p.material_names[static_cast<std::size_t>(mat)]).density);
-    f.position.push_back(x);
-    f.velocity.push_back(Vec3::Zero());
-    f.angular_velocity.push_back(Vec3::Zero());
-  };
-  const int nwx = static_cast<int>(std::lround(lx / dw)), nwz = static_cast<int>(std::lround(lz / dw));
-  const double ax = lx / nwx, az = lz / nwz;
-  const int fin_every = g.fin_spacing > 0.0 ? static_cast<int>(std::lround(g.fin_spacing / ax)) : 0;
-  // Bed: a face-centred lattice as dense as the periodic box allows without
-  // any two spheres of radius up to (1 + spread) r touching (phi ~ 0.52, so
-  // the pre-shear compacts it only a little).
-  const double rmax = 0.5 * d * (1.0 + g.radius_spread);
-  const double sep = 2.0 * rmax * 1.005;
-  const double a0 = std::sqrt(2.0) * sep;
-  double bx = 0.0, by = 0.0, bz = 0.0;
-  int nbx = 0, nbz = 0;
-  for (int nx : {static_cast<int>(std::floor(lx / a0)), static_cast<int>(std::ceil(lx / a0))})
-    for (int nz : {static_cast<int>(std::floor(lz / a0)), static_cast<int>(std::ceil(lz / a0))}) {
-      const double cx = lx / nx, cz = lz / nz;
-      const double hx = 0.25 * cx * cx, hz = 0.25 * cz * cz, s2 = sep * sep;
-      if (nx < 1 || nz < 1 || cx < sep || cz < sep || hx + hz < s2) continue;
-      const double cy = std::max(sep, 2.0 * std::sqrt(std::max(0.0, std::max(s2 - hx, s2 - hz))));
-      if (nbx == 0 || cx * cy * cz < bx * by * bz) {
-        bx = cx, by = cy, bz = cz, nbx = nx, nbz = nz;
-      }
-    }
-  const double bed_bottom = 2.0 * dw + rmax;
-  const auto n_target = derive(c).estimated_bed_particles;
-  const int nby = static_cast<int>(std::ceil(static_cast<double>(n_target) / (4.0 * nbx * nbz)));
-  const double y_top = bed_bottom + (nby - 0.5) * by + rmax + 1.5 * dw;
-  for (int i = 0; i < nwx; ++i)
-    for (int k = 0; k < nwz; ++k) {
-      const double x = (i + 0.5) * ax, z = (k + 0.5) * az;
-      add(ParticleKind::wall_bottom, wall_mat, 0.5 * dw, Vec3(x, 0.5 * dw, z));
-      add(ParticleKind::wall_top, wall_mat, 0.5 * dw, Vec3(x, y_top, z));
-      if (fin_every > 0 && i % fin_every == 0) {
-        add(ParticleKind::wall_bottom, wall_mat, 0.5 * dw, Vec3(x, 1.5 * dw, z));
-        add(ParticleKind::wall_top, wall_mat, 0.5 * dw, Vec3(x, y_top - dw, z));
-      }
-    }
-  std::mt19937_64 rng(c.shear.protocol.seed);
-  std::uniform_real_distribution<double> spread(1.0 - g.radius_spread, 1.0 + g.radius_spread);
-  std::vector<std::size_t> upper;  // candidates for intruders
-  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-  for (int j = 0; j < nby; ++j)
-    for (const auto& o : basis)
-      for (int i = 0; i < nbx; ++i)
-        for (int k = 0; k < nbz; ++k) {
-          const Vec3 x((i + 0.25 + o[0]) * bx, bed_bottom + (j + o[1]) * by, (k + 0.25 + o[2]) * bz);
-          if (x.y() > bed_bottom + (2.0 / 3.0) * (y_top - bed_bottom) && x.y() < y_top - 3.0 * d)
-            upper.push_back(p.size());
-          add(ParticleKind::bed, bed_mat, 0.5 * d * spread(rng), x);
-        }
-  std::shuffle(upper.begin(), upper.end(), rng);
-  for (int m = 0; m < c.shear.particles.intruder_count && m < static_cast<int>(upper.size()); ++m) {
-    const auto i = upper[static_cast<std::size_t>(m)];
-    p.kind[i] = ParticleKind::intruder;
-    p.material[i] = intr_mat;
-    p.density[i] = c.materials.at(c.shear.particles.intruder_material).density;
-  }
-  s.box.y_min = 0.0;
-  s.box.y_max = y_top + 0.5 * dw;
-  s.frames.push_back(std::move(f));
-  s.contacts.emplace_back();
-  return s;
-}
 
 fs::path scratch(const std::string& name) {
   const auto dir = fs::temp_directory_path() / ("dembench_liggghts_shear_" + name);
@@ -126,44 +35,17 @@ Case quick_case() {
   return load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_quick.toml");
 }
 
-// The shared initial state: the lattice compacted by LIGGGHTS itself under
-// the loaded top wall while shearing (strain 2), its last frame taken as the
-// state, as `dembench prepare` would hand it over. Only the production stage
-// writes output, so the compaction runs as a production whose intruders are
-// relabelled as bed particles: nothing feels gravity.
-const State& compacted_state() {
+// The shared initial state, built once by reference_dem as `dembench
+// prepare` builds it (loose packing, piston compaction), with the piston
+// stage capped at 0.3 s of simulated time to keep the test short.
+const State& shared_state() {
   static const State state = [] {
+    const auto start = std::chrono::steady_clock::now();
     Case c = quick_case();
-    c.shear.protocol.preshear_strain = 0.0;
-    c.shear.protocol.max_strain = 2.0;
-    c.shear.protocol.stop_intruder_distance = 0.0;
-    c.shear.output.contacts = false;
-    c.shear.output.frame_interval = 0.5 * c.shear.geometry.bed_height / c.shear.driving.top_velocity;
-    const auto dir = scratch("compaction");
-    RunOptions o;
-    o.work_dir = dir / "run";
-    o.timeout = std::chrono::seconds(300);
-    const State lattice = lattice_state(c);
-    State weightless = lattice;
-    for (auto& k : weightless.particles.kind)
-      if (k == ParticleKind::intruder) k = ParticleKind::bed;
-    make_engine("liggghts")->run(c, weightless, dir / "compaction.h5", o);
-    Trajectory t = read_trajectory(dir / "compaction.h5");
-    if (t.frames.empty()) throw Error("The compaction run wrote no frame.");
-    State s;
-    s.header = lattice.header;
-    s.box = lattice.box;
-    s.particles = lattice.particles;
-    s.frames.push_back(t.frames.back());
-    s.frames.back().time = 0.0;
-    for (auto& v : s.frames.back().velocity) v.setZero();
-    for (auto& w : s.frames.back().angular_velocity) w.setZero();
-    s.contacts.emplace_back();
-    double top = 0.0;
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-      top = std::max(top, s.frames.back().position[i].y() + s.particles.radius[i]);
-    s.box.y_max = top;
-    fs::remove_all(dir);
+    c.shear.protocol.compaction_max_time = std::min(c.shear.protocol.compaction_max_time, 0.3);
+    State s = prepare_shear_state(c, {}, 1);
+    std::printf("prepare_shear_state: %zu particles in %.1f s\n", s.particles.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return s;
   }();
   return state;
@@ -174,14 +56,16 @@ struct ShearRun {
   Case c;
 };
 
-ShearRun run_quick(int ranks, double preshear_strain, double max_strain) {
+ShearRun run_quick(int ranks, double preshear_strain, double max_strain,
+                   Boundary boundary = Boundary::constant_pressure) {
   Case c = quick_case();
+  c.shear.driving.boundary = boundary;
   const double h = c.shear.geometry.bed_height, u = c.shear.driving.top_velocity;
   c.shear.protocol.preshear_strain = preshear_strain;
   c.shear.protocol.max_strain = max_strain;
   c.shear.output.frame_interval = 0.1 * h / u;
   c.shear.output.wall_interval = 0.01 * h / u;
-  const State& s = compacted_state();
+  const State& s = shared_state();
   const auto dir = scratch(std::to_string(ranks));
   RunOptions o;
   o.ranks = ranks;
@@ -298,14 +182,63 @@ void check_shear(const ShearRun& run) {
 TEST(LiggghtsShear, QuickCaseEndToEnd) {
   ASSERT_TRUE(make_engine("liggghts")->probe().runnable);
   // Shortened: a strain of 0.25 without and 1.25 with gravity.
-  check_shear(run_quick(1, 0.25, 1.5));
+  const ShearRun run = run_quick(1, 0.25, 1.5);
+  check_shear(run);
+  fs::remove_all(run.trajectory.parent_path());
 }
 
 TEST(LiggghtsShear, QuickCaseOnTwoRanks) {
   ASSERT_TRUE(make_engine("liggghts")->probe().runnable);
   // Two ranks on a 2-core machine whose second core is contended run
   // several times slower than one: a shorter window keeps the test short.
-  check_shear(run_quick(2, 0.1, 0.75));
+  const ShearRun run = run_quick(2, 0.1, 0.75);
+  check_shear(run);
+  fs::remove_all(run.trajectory.parent_path());
+}
+
+TEST(LiggghtsShear, ConstantVolumeFreezesTheGapAfterThePreShear) {
+  ASSERT_TRUE(make_engine("liggghts")->probe().runnable);
+  const ShearRun run = run_quick(1, 0.1, 0.4, Boundary::constant_volume);
+  TrajectoryReader r(run.trajectory);
+  const auto walls = r.walls();
+  ASSERT_GT(walls.size(), 10u);
+  // The gap reached under the load at the end of the pre-shear stays put,
+  // while the top wall keeps moving at U and the bed keeps pushing on it.
+  const double u = run.c.shear.driving.top_velocity;
+  double mean_fy = 0.0;
+  for (std::size_t k = 1; k < walls.size(); ++k) {
+    EXPECT_NEAR(walls[k].top_position.y(), walls[0].top_position.y(), 1e-12);
+    const double dx = walls[k].top_position.x() - walls[k - 1].top_position.x();
+    EXPECT_NEAR(dx, u * (walls[k].time - walls[k - 1].time), 1e-9);
+    mean_fy += walls[k].top_force.y() / static_cast<double>(walls.size() - 1);
+  }
+  EXPECT_GT(mean_fy, 0.0);
+  fs::remove_all(run.trajectory.parent_path());
+}
+
+TEST(LiggghtsShear, StepCapIsABenchmarkWithoutDumps) {
+  ASSERT_TRUE(make_engine("liggghts")->probe().runnable);
+  const Case c = quick_case();
+  const auto dir = scratch("benchmark");
+  RunOptions o;
+  o.work_dir = dir / "run";
+  o.timeout = std::chrono::seconds(120);
+  o.max_steps = 1500;
+  const auto r = make_engine("liggghts")->run(c, shared_state(), dir / "bench.h5", o);
+  EXPECT_EQ(r.timing.steps, 1500);
+  EXPECT_GT(r.timing.loop_seconds, 0.0);
+  std::ifstream deck(o.work_dir / "in.dembench");
+  int runs = 0, dumps = 0;
+  for (std::string line; std::getline(deck, line);) {
+    runs += line.rfind("run ", 0) == 0 ? 1 : 0;
+    dumps += line.rfind("dump ", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_GT(runs, 0);
+  EXPECT_EQ(dumps, 0) << "a benchmark run must write no dumps";
+  TrajectoryReader t(dir / "bench.h5");
+  EXPECT_EQ(t.frame_count(), 0u);
+  EXPECT_EQ(t.timing().steps, 1500);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -136,7 +136,52 @@ TEST_F(YadeCollision, ContactTimeRatioToReferenceDemIsTheDocumentedOne) {
   const auto y = dembench::yade_test::measure_collision(run(*engine_, c, "yade"));
   const auto r = dembench::yade_test::measure_collision(run(*reference, c, "reference"));
   EXPECT_NEAR(r.restitution, c.contact.restitution, 0.005 * c.contact.restitution);
+  const double th = dembench::yade_test::hertz_time(c);
+  std::printf("contact time / Hertz: yade %.4f, reference_dem %.4f, ratio %.4f; e: yade %.6f, reference %.6f\n",
+              y.force_contact_time / th, r.force_contact_time / th, y.force_contact_time / r.force_contact_time,
+              y.restitution, r.restitution);
   EXPECT_NEAR(y.force_contact_time / r.force_contact_time, kYadeHertzRatio09 / kCommonLawHertzRatio09, 0.01);
+}
+
+// The measurements behind README.md's tables (not part of CI: run with
+// --gtest_also_run_disabled_tests). Restitution and contact time against e,
+// and the oblique impact on a wall against reference_dem at several angles.
+TEST_F(YadeCollision, DISABLED_MeasureResidualDifferences) {
+  std::unique_ptr<dembench::Engine> reference = dembench::make_engine("reference");
+  const bool with_reference = reference->probe().runnable;
+  for (const double e : {0.5, 0.7, 0.9, 0.99}) {
+    CollisionSpec s;
+    s.restitution = e;
+    const auto c = dembench::yade_test::collision_case(s);
+    const auto y = dembench::yade_test::measure_collision(run(*engine_, c, fmt::format("e{}", e)));
+    const double th = dembench::yade_test::hertz_time(c);
+    double re = 0, rt = 0;
+    if (with_reference) {
+      const auto r = dembench::yade_test::measure_collision(run(*reference, c, fmt::format("re{}", e)));
+      re = r.restitution;
+      rt = r.force_contact_time / th;
+    }
+    std::printf("| %.2f | %.5f | %.4f | %.4f | %.5f | %.4f |\n", e, y.restitution, y.force_contact_time / th,
+                y.overlap_contact_time / th, re, rt);
+  }
+  const double mu = 0.3, v = 3.0, r_a = 0.010;
+  for (const double deg : {5.0, 15.0, 30.0, 45.0, 60.0, 75.0}) {
+    CollisionSpec s;
+    s.wall = true;
+    const double th = deg * 3.14159265358979323846 / 180.0;
+    s.va = dembench::Vec3(v * std::cos(th), v * std::sin(th), 0);
+    const auto c = dembench::yade_test::collision_case(s);
+    const auto y = dembench::yade_test::measure_collision(run(*engine_, c, fmt::format("o{}", deg)));
+    double rvt = 0, rw = 0;
+    if (with_reference) {
+      const auto r = dembench::yade_test::measure_collision(run(*reference, c, fmt::format("ro{}", deg)));
+      rvt = r.final_velocity_a.y() / (v * std::sin(th));
+      rw = r.final_angular_velocity_a.z() * r_a / (v * std::sin(th));
+    }
+    std::printf("| %.0f | %.3f | %.5f | %.5f | %.5f | %.5f |\n", deg, std::tan(th) / (3.5 * mu * 1.9),
+                y.final_velocity_a.y() / (v * std::sin(th)), rvt,
+                y.final_angular_velocity_a.z() * r_a / (v * std::sin(th)), rw);
+  }
 }
 
 TEST_F(YadeCollision, BenchmarkModeWritesNoTrajectory) {

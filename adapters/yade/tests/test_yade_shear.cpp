@@ -42,7 +42,8 @@ struct ShearRun {
 // on the strains shortened here. Preparing it takes minutes on a contended
 // CI machine, so it is kept in the build tree, keyed by the case file's hash.
 dembench::State shared_state(const dembench::Case& c) {
-  const auto cache = fs::path(DEMBENCH_BINARY_DIR) / "test_states" / ("shear_quick_" + c.sha256().substr(0, 16) + ".h5");
+  const auto cache =
+      fs::path(DEMBENCH_BINARY_DIR) / "test_states" / (c.name + "_" + c.sha256().substr(0, 16) + ".h5");
   if (fs::exists(cache)) return dembench::read_state(cache);
   dembench::State s = dembench::prepare_shear_state(c, {}, 1);
   fs::create_directories(cache.parent_path());
@@ -84,28 +85,24 @@ ShearRun& shear_run() {
   return run;
 }
 
-class YadeShearQuick : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto& r = shear_run();
-    if (!r.error.empty()) GTEST_FAIL() << r.error;
-  }
-};
-
-TEST_F(YadeShearQuick, TrajectoryValidates) {
-  const auto& r = shear_run();
+void check_TrajectoryValidates(const ShearRun& r) {
   const auto& t = r.traj;
   EXPECT_EQ(t.header.engine, "yade");
   EXPECT_FALSE(t.header.engine_version.empty());
   EXPECT_EQ(t.header.case_sha256, r.c.sha256());
   const auto n = r.state.particles.size();
   ASSERT_EQ(t.particles.size(), n);
-  // Production only, one frame per 0.25 strain: 1 of strain gives 4 frames.
+  // Output in production only, at the case's intervals counted from its
+  // start; the production lasts (max - pre-shear strain) h / U, h measured.
+  const double dt = r.result.timing.dt;
   const double strain_time = (r.planes.y_top - r.planes.y_bottom) / r.c.shear.driving.top_velocity;
-  EXPECT_EQ(t.frames.size(), static_cast<std::size_t>(std::llround((kMaxStrain - kPreshearStrain) / 0.25)));
-  EXPECT_NEAR(t.frames.front().time, r.preshear_end + 0.25 * strain_time, 2 * r.result.timing.dt);
+  const auto prod_steps = std::llround((kMaxStrain - kPreshearStrain) * strain_time / dt);
+  const auto frame_every = std::llround(r.c.shear.output.frame_interval / dt);
+  const auto wall_every = std::llround(r.c.shear.output.wall_interval / dt);
+  EXPECT_EQ(static_cast<long long>(t.frames.size()), prod_steps / frame_every);
+  EXPECT_EQ(static_cast<long long>(t.walls.size()), prod_steps / wall_every);
+  EXPECT_NEAR(t.frames.front().time, r.preshear_end + static_cast<double>(frame_every) * dt, 2 * dt);
   ASSERT_EQ(t.contacts.size(), t.frames.size());
-  EXPECT_EQ(t.walls.size(), 40U);
   for (const auto& f : t.frames) {
     double top = -1.0;  // the top wall rises as the bed dilates under shear
     for (std::size_t i = 0; i < n; ++i)
@@ -124,17 +121,19 @@ TEST_F(YadeShearQuick, TrajectoryValidates) {
       }
     }
   }
-  // Contacts join real overlapping pairs and push them apart.
+  // Contacts join real overlapping pairs and push them apart. YADE computes
+  // contacts before it moves the bodies (leapfrog: x += v(t + dt/2) dt), so a
+  // frame's overlaps belong to the positions one step earlier: x - v dt.
   const auto& cl = t.contacts.back();
   ASSERT_GT(cl.size(), n / 10);
   const auto& f = t.frames.back();
   for (std::size_t c = 0; c < cl.size(); ++c) {
     const auto a = static_cast<std::size_t>(cl.pair[c][0]), b = static_cast<std::size_t>(cl.pair[c][1]);
     EXPECT_GT(cl.overlap[c], 0.0);
-    dembench::Vec3 d = f.position[a] - f.position[b];  // minimum image in x and z
-    d.x() -= t.box.lx * std::round(d.x() / t.box.lx);
+    dembench::Vec3 d = f.position[a] - f.position[b] - (f.velocity[a] - f.velocity[b]) * dt;
+    d.x() -= t.box.lx * std::round(d.x() / t.box.lx);  // minimum image in x and z
     d.z() -= t.box.lz * std::round(d.z() / t.box.lz);
-    EXPECT_NEAR(t.particles.radius[a] + t.particles.radius[b] - d.norm(), cl.overlap[c], 1e-6 * d.norm());
+    EXPECT_NEAR(t.particles.radius[a] + t.particles.radius[b] - d.norm(), cl.overlap[c], 1e-9);
     EXPECT_GE(cl.force_normal[c].dot(d), 0.0);
   }
   EXPECT_GT(r.result.timing.steps, 0);
@@ -142,8 +141,7 @@ TEST_F(YadeShearQuick, TrajectoryValidates) {
 }
 
 // Binned <v_x>(y) over the core (2 d from each wall) is a straight line.
-TEST_F(YadeShearQuick, CoreVelocityProfileIsLinear) {
-  const auto& r = shear_run();
+void check_CoreVelocityProfileIsLinear(const ShearRun& r) {
   const double d = r.c.shear.geometry.diameter;
   const double lo = r.planes.y_bottom + 2 * d, hi = r.planes.y_top - 2 * d;
   constexpr int kBins = 8;
@@ -184,8 +182,7 @@ TEST_F(YadeShearQuick, CoreVelocityProfileIsLinear) {
 }
 
 // Under constant pressure the top wall's mean contact force balances P A.
-TEST_F(YadeShearQuick, TopWallCarriesTheSetLoad) {
-  const auto& r = shear_run();
+void check_TopWallCarriesTheSetLoad(const ShearRun& r) {
   const double load = r.c.shear.driving.pressure * r.traj.box.lx * r.traj.box.lz;
   double sum = 0;
   for (const auto& w : r.traj.walls) sum += w.top_force.y();
@@ -197,8 +194,7 @@ TEST_F(YadeShearQuick, TopWallCarriesTheSetLoad) {
 // Under modified gravity the heavy intruders sink through the sheared bed
 // (from the first production frame: during the pre-shear without gravity
 // they rise with the dilating bed), while the bed's mean height stays put.
-TEST_F(YadeShearQuick, IntrudersSink) {
-  const auto& r = shear_run();
+void check_IntrudersSink(const ShearRun& r) {
   auto mean_y = [&](const dembench::Frame& f, ParticleKind kind) {
     double s = 0;
     int n = 0;
@@ -218,6 +214,59 @@ TEST_F(YadeShearQuick, IntrudersSink) {
               end, (start - end) / d, last.time - first.time, bed_shift / d);
   EXPECT_LT(end, start - 0.5 * d);
   EXPECT_LT(std::abs(bed_shift), 0.2 * d);
+}
+
+// One test, one run: ctest starts every TEST in its own process, and the
+// YADE run is the expensive part.
+TEST(YadeShearQuick, EndToEndFromTheSharedState) {
+  const auto& r = shear_run();
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  {
+    SCOPED_TRACE("TrajectoryValidates");
+    check_TrajectoryValidates(r);
+  }
+  {
+    SCOPED_TRACE("CoreVelocityProfileIsLinear");
+    check_CoreVelocityProfileIsLinear(r);
+  }
+  {
+    SCOPED_TRACE("TopWallCarriesTheSetLoad");
+    check_TopWallCarriesTheSetLoad(r);
+  }
+  {
+    SCOPED_TRACE("IntrudersSink");
+    check_IntrudersSink(r);
+  }
+}
+
+// Loop time per step on the paper case, YADE beside the other engines that
+// run here (benchmark mode: no output). A measurement, not a check: run with
+// --gtest_also_run_disabled_tests; preparing the state takes many minutes.
+TEST(YadeShearPaper, DISABLED_LoopTimePerStep) {
+  const auto c = dembench::load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_paper.toml");
+  const auto state = shared_state(c);
+  const long long steps = std::getenv("DEMBENCH_BENCH_STEPS") ? std::atoll(std::getenv("DEMBENCH_BENCH_STEPS")) : 1000;
+  for (const char* name : {"yade", "reference", "liggghts"}) {
+    const auto engine = dembench::make_engine(name);
+    if (!engine->probe().runnable) {
+      std::printf("%s: not runnable in this build\n", name);
+      continue;
+    }
+    dembench::RunOptions o;
+    o.write_output = false;
+    o.max_steps = steps;
+    o.work_dir = fs::temp_directory_path() / ("dembench_paper_bench_" + std::string(name));
+    try {
+      const auto r = engine->run(c, state, o.work_dir / "none.h5", o);
+      std::printf("%s: %zu particles, %lld steps, loop %.3f s, %.3f ms/step, %.3g particle-steps/s\n", name,
+                  state.particles.size(), static_cast<long long>(r.timing.steps), r.timing.loop_seconds,
+                  1e3 * r.timing.loop_seconds / static_cast<double>(r.timing.steps),
+                  static_cast<double>(r.timing.steps) * static_cast<double>(state.particles.size()) /
+                      r.timing.loop_seconds);
+    } catch (const std::exception& e) {
+      std::printf("%s: failed: %s\n", name, e.what());
+    }
+  }
 }
 
 }  // namespace

@@ -28,6 +28,11 @@ struct Campaign {
 
 Campaign load_campaign(const std::filesystem::path& file);  // throws CaseError
 
+// A case with dotted keys set to TOML literals (e.g. {"geometry.box_x_d",
+// "40.0"}), re-serialised and re-validated like a campaign job.
+Case apply_overrides(const Case& base, const std::vector<std::pair<std::string, std::string>>& overrides,
+                     const std::string& label);
+
 // True when the TOML file is a campaign (has a [campaign] table).
 bool is_campaign_file(const std::filesystem::path& file);
 

@@ -36,6 +36,12 @@ inline double effective_mass(double m_i, double m_j, bool frozen_i, bool frozen_
   return m_i * m_j / (m_i + m_j);
 }
 
+// The same rule in the form the force kernel uses: frozen bodies carry an
+// inverse mass of zero, so m* = 1/(1/m_i + 1/m_j) needs no branch.
+inline double effective_mass_from_inverse(double inv_m_i, double inv_m_j) {
+  return 1.0 / (inv_m_i + inv_m_j);
+}
+
 // Contact radii used as lever arms (surface_model_default.h).
 inline double contact_radius(double r, double overlap) { return r - 0.5 * overlap; }
 
@@ -62,6 +68,30 @@ inline NormalForce hertz_normal(double y_eff, double g_eff, double beta, double 
   return f;
 }
 
+// Per material pair constants of hertz_normal, so the kernel evaluates the
+// same law with one square root fewer.
+struct HertzCoefficients {
+  double kn;       // (4/3) Y*
+  double kt;       // 8 G*
+  double damp_n;   // -2 sqrt(5/6) beta sqrt(2 Y*): gamma_n = damp_n sqrt(sqrt(R* delta) m*)
+  double ratio_t;  // gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / Y*)
+};
+inline HertzCoefficients hertz_coefficients(double y_eff, double g_eff, double beta) {
+  return {(4.0 / 3.0) * y_eff, 8.0 * g_eff, -2.0 * kSqrtFiveSixths * beta * std::sqrt(2.0 * y_eff),
+          std::sqrt(4.0 * g_eff / y_eff)};
+}
+inline NormalForce hertz_normal(const HertzCoefficients& c, double r_eff, double m_eff,
+                                double overlap, double vn) {
+  const double sqrtval = std::sqrt(r_eff * overlap);
+  NormalForce f{};
+  f.kn = c.kn * sqrtval;
+  f.kt = c.kt * sqrtval;
+  f.gamma_n = c.damp_n * std::sqrt(sqrtval * m_eff);
+  f.gamma_t = c.ratio_t * f.gamma_n;
+  f.fn = f.kn * overlap - f.gamma_n * vn;
+  return f;
+}
+
 // Tangential history spring, updated in place (tangential_model_history.h):
 // shear += vt dt, projected onto the tangent plane; F_t = -kt shear - gt vt,
 // capped at mu |fn| by rescaling the spring (no damping while sliding).
@@ -78,15 +108,15 @@ inline bool tangential_history(double* shear, const double* n, const double* vt,
     shear[1] -= rsht * n[1];
     shear[2] -= rsht * n[2];
   }
-  const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+  const double shr2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
   ft[0] = -kt * shear[0];
   ft[1] = -kt * shear[1];
   ft[2] = -kt * shear[2];
-  const double ft_shear = kt * shrmag;
   const double ft_friction = mu * std::fabs(fn);
-  if (ft_shear > ft_friction) {
-    // shrmag > 0 here, because ft_friction >= 0.
-    const double ratio = ft_friction / ft_shear;
+  // |kt shear| > mu |fn|, compared squared: the root is needed only to slide.
+  if (kt * kt * shr2 > ft_friction * ft_friction) {
+    // shear is non-zero here, because ft_friction >= 0.
+    const double ratio = ft_friction / (kt * std::sqrt(shr2));
     ft[0] *= ratio;
     ft[1] *= ratio;
     ft[2] *= ratio;

@@ -1,7 +1,8 @@
 #pragma once
-// Verlet list from a cell grid. Each pair is stored once, in the row of its
-// lower slot; the slot also holds the pair's shear history, so the force pass
-// reads one sequential stream.
+// Verlet list from a cell grid. Each pair is stored once, in the row of one
+// of its particles (find_entry looks in both); the slot also holds the pair's
+// shear history, so the force pass reads one sequential stream.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,20 @@ struct NeighborList {
   std::vector<std::int32_t> offset;  // N + 1
   std::vector<NeighborEntry> entries;
   [[nodiscard]] std::size_t pairs() const { return entries.size(); }
+  // Index of pair (a, b)'s entry, or -1; sign is -1 when it is stored in
+  // b's row (its history is then b's displacement relative to a).
+  [[nodiscard]] std::int64_t find(std::int32_t a, std::int32_t b, double& sign) const {
+    for (int pass = 0; pass < 2; ++pass) {
+      const std::int32_t row = pass == 0 ? a : b, other = pass == 0 ? b : a;
+      for (std::int32_t k = offset[static_cast<std::size_t>(row)];
+           k < offset[static_cast<std::size_t>(row) + 1]; ++k)
+        if (entries[static_cast<std::size_t>(k)].j == other) {
+          sign = pass == 0 ? 1.0 : -1.0;
+          return k;
+        }
+    }
+    return -1;
+  }
 };
 
 struct ParticleView {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "rdem/contact_law.hpp"
 #include "rdem/neighbor_list.hpp"
 
 namespace rdem {
@@ -91,7 +92,7 @@ class Simulation {
   [[nodiscard]] long long rebuilds() const { return rebuilds_; }
 
   // Settings the shear protocol switches between stages.
-  void set_gravity(GravityMode mode) { cfg_.gravity = mode; }
+  void set_gravity(GravityMode mode);
   void set_top_wall(TopWallMode mode, double vx);
   void set_top_load(double load) { cfg_.top_load = load; }
   void set_time(double t) { time_ = t; }
@@ -137,20 +138,31 @@ class Simulation {
   bool needs_rebuild();
   void permute(const std::vector<std::int32_t>& order);
   void check_blow_up();
-  template <bool Record>
+  void refresh_derived_arrays();  // after construction, permutation, gravity change
+  template <bool Record, bool UpdateHistory>
   void force_rows(std::int32_t begin, std::int32_t end, double* fx, double* fy, double* fz,
-                  double* tx, double* ty, double* tz, bool update_history,
-                  std::vector<ContactRecord>* records, int* bad);
+                  double* tx, double* ty, double* tz, std::vector<ContactRecord>* records,
+                  int* bad);
+  void rows(std::int32_t lo, std::int32_t hi, double* fx, double* fy, double* fz, double* tx,
+            double* ty, double* tz, bool update_history, std::vector<ContactRecord>* records,
+            int* bad);
 
   Config cfg_;
   // structure of arrays, in slot order (slots are permuted by reordering)
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;
-  std::vector<double> rad_, mass_, inv_mass_, inv_inertia_;
+  std::vector<double> rad_, mass_;
+  // Derived per slot: integration inverses (0 for both walls, which move as
+  // prescribed), the contact inverse mass (0 for frozen: m* = the other's
+  // mass, as LIGGGHTS), and the body force in y.
+  std::vector<double> move_inv_mass_, move_inv_inertia_, contact_inv_mass_, gravity_fy_;
+  std::vector<std::int32_t> top_slots_;
+  std::vector<law::HertzCoefficients> pair_coef_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
   std::vector<std::uint8_t> mat_, group_, intruder_;
   std::vector<std::int32_t> input_of_slot_, slot_of_input_;
   NeighborList list_;
+  CellGrid grid_;  // kept between rebuilds to reuse its buffers
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

@@ -1,0 +1,32 @@
+# The particle-level verification suite (SPEC §9, Chung & Ooi 2011): theory,
+# measurement, criteria (criteria.toml) and the runner behind `dembench verify`.
+add_library(dembench_verification
+  src/impact_theory.cpp
+  src/impact_measure.cpp
+  src/suite_load.cpp
+  src/suite_run.cpp
+  src/results_output.cpp
+  src/plots.cpp)
+add_library(dembench::verification ALIAS dembench_verification)
+target_include_directories(dembench_verification PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(dembench_verification
+  PUBLIC dembench::adapters dembench::common
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+dembench_set_warnings(dembench_verification)
+
+# The `dembench` executable (app/) is defined after this folder; its link to
+# this library is deferred to the end of the top-level configure. This belongs
+# in app/CMakeLists.txt (owned by the lead), where it can replace this call.
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR}
+  CALL target_link_libraries dembench PRIVATE dembench::verification)
+
+if(DEMBENCH_BUILD_TESTS)
+  dembench_add_test(verification_theory_tests unit
+    SOURCES tests/test_impact_theory.cpp
+    LIBS dembench::verification)
+  dembench_add_test(verification_engine_tests engine
+    SOURCES tests/test_verification_engines.cpp
+    LIBS dembench::verification
+    TIMEOUT 400)
+endif()

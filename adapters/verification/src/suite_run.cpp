@@ -1,0 +1,153 @@
+// Running the suite: every job on every engine, then the criteria.
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "dembench/engine.hpp"
+#include "dembench/error.hpp"
+#include "dembench/verification/suite.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dembench::verification {
+
+bool SuiteResult::all_pass() const {
+  for (const auto& c : checks)
+    if (!c.pass) return false;
+  return true;
+}
+
+const JobResult* SuiteResult::find(const std::string& engine, int test, const std::string& job) const {
+  for (const auto& j : jobs)
+    if (j.engine == engine && j.test == test && j.job == job) return &j;
+  return nullptr;
+}
+
+namespace {
+
+JobResult run_job(const std::string& engine_name, const Job& job, const RunSettings& settings) {
+  const auto engine = make_engine(engine_name);
+  const fs::path dir = settings.out_dir / "runs" / engine_name / fmt::format("test{}", job.test) / job.name;
+  fs::create_directories(dir);
+  RunOptions opt;
+  opt.work_dir = dir / "work";
+  opt.timeout = std::chrono::seconds(settings.timeout_seconds);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto run = engine->run(job.spec, make_collision_state(job.spec), dir / "trajectory.h5", opt);
+  JobResult r;
+  r.engine = engine_name;
+  r.test = job.test;
+  r.job = job.name;
+  r.case_name = job.spec.name;
+  r.trajectory = run.trajectory;
+  r.theory = impact_theory(job.spec);
+  r.measured = measure_impact(read_trajectory(run.trajectory));
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!r.measured.separated)
+    throw EngineError(fmt::format("{} did not separate the bodies of '{}' within the case's duration; see {}.",
+                                  engine_name, job.spec.name, run.log.string()),
+                      run.log.string());
+  return r;
+}
+
+}  // namespace
+
+SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engines, const RunSettings& settings) {
+  SuiteResult result;
+  result.engines = engines;
+  std::vector<Job> jobs;
+  for (const auto& test : suite.tests) {
+    if (!settings.only_tests.empty() &&
+        std::find(settings.only_tests.begin(), settings.only_tests.end(), test.number) == settings.only_tests.end())
+      continue;
+    auto more = expand_jobs(test);
+    jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  for (const auto& engine_name : engines) {
+    const auto availability = make_engine(engine_name)->probe();
+    if (!availability.found || !availability.runnable)
+      throw EngineError(fmt::format("Engine '{}' cannot run the verification suite: {}", engine_name,
+                                    availability.reason.empty() ? "its adapter is not runnable in this build." : availability.reason));
+    // One run at a time: the HDF5 library of Debian is not thread-safe, and
+    // the adapters convert engine output to HDF5 in process.
+    for (const auto& job : jobs) {
+      result.jobs.push_back(run_job(engine_name, job, settings));
+      if (settings.progress) {
+        const auto& r = result.jobs.back();
+        settings.progress(fmt::format("{:<9} test {} {:<24} e_n {:.4f}  {:.1f} s", engine_name, r.test, r.job,
+                                      r.measured.restitution, r.wall_seconds));
+      }
+    }
+  }
+  result.checks = judge(suite, result);
+  return result;
+}
+
+namespace {
+
+struct Value {
+  double measured = 0, theory = 0;
+};
+
+// Measured and theory value of a quantity for one job; nullopt when it does
+// not apply (e.g. no reference run to compare with).
+std::optional<Value> value_of(const std::string& quantity, const JobResult& j, const JobResult* ref) {
+  const auto& m = j.measured;
+  const auto& t = j.theory;
+  if (quantity == "max_overlap") return Value{m.max_overlap, t.delta_max};
+  if (quantity == "max_force") return Value{m.max_force, t.force_max};
+  if (quantity == "contact_time") return Value{m.contact_time, t.contact_time};
+  if (quantity == "restitution") return Value{m.restitution, t.e};
+  if (quantity == "tangential_velocity") return Value{m.v_a.y(), t.v_ay};
+  if (quantity == "spin") return Value{t.r_a * m.w_a.z(), t.r_a * t.w_az};
+  if (quantity == "coulomb_impulse_ratio")
+    return Value{std::abs(m.tangential_impulse) / (t.mu * m.abs_normal_impulse), 1.0};
+  if (ref == nullptr) return std::nullopt;
+  if (quantity == "contact_time_ratio_to_reference")
+    return Value{m.contact_time / t.contact_time, ref->measured.contact_time / t.contact_time};
+  if (quantity == "tangential_velocity_vs_reference") return Value{m.v_a.y(), ref->measured.v_a.y()};
+  if (quantity == "spin_vs_reference") return Value{t.r_a * m.w_a.z(), t.r_a * ref->measured.w_a.z()};
+  return std::nullopt;
+}
+
+bool applies(const Criterion& c, const ImpactTheory& t) {
+  if (c.applies == "sliding") return t.mu > 0 && t.sliding_ratio >= kSlidingMargin;
+  if (c.applies == "sticking") return t.mu > 0 && t.sliding_ratio < 1.0;
+  return true;
+}
+
+}  // namespace
+
+std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results) {
+  std::vector<CheckRow> rows;
+  for (const auto& j : results.jobs)
+    for (const auto& c : suite.criteria) {
+      if (std::find(c.tests.begin(), c.tests.end(), j.test) == c.tests.end() || !applies(c, j.theory)) continue;
+      const bool vs_reference = c.quantity.find("reference") != std::string::npos;
+      const JobResult* ref = nullptr;
+      if (vs_reference) {
+        if (j.engine == "reference") continue;
+        ref = results.find("reference", j.test, j.job);
+        if (ref == nullptr) continue;
+      }
+      const auto v = value_of(c.quantity, j, ref);
+      if (!v) continue;
+      CheckRow row;
+      row.engine = j.engine;
+      row.test = j.test;
+      row.job = j.job;
+      row.criterion = c.name;
+      row.quantity = c.quantity;
+      row.measured = v->measured;
+      row.theory = v->theory;
+      const double scale = c.error == "maw" ? j.theory.maw_scale : std::abs(v->theory);
+      row.error = scale > 0 ? (v->measured - v->theory) / scale : (v->measured - v->theory);
+      row.tolerance = c.tolerance_for(j.engine);
+      row.pass = std::isfinite(row.error) && std::abs(row.error) <= row.tolerance;
+      row.note = c.note_for(j.engine);
+      rows.push_back(std::move(row));
+    }
+  return rows;
+}
+
+}  // namespace dembench::verification

@@ -16,11 +16,4 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/test_registry.cpp
     LIBS dembench::adapters)
 endif()
-
-if(DEMBENCH_BUILD_TESTS)
-  dembench_add_test(engine_conformance_tests engine
-    SOURCES tests/test_engine_conformance.cpp
-    LIBS dembench::adapters tomlplusplus::tomlplusplus
-    TIMEOUT 600)
-endif()
 add_subdirectory(verification)

@@ -14,6 +14,7 @@ add_library(dembench_cli STATIC
   campaign_runner.cpp
   campaign_slurm.cpp
   bench_runner.cpp
+  engine_list.cpp
 )
 target_include_directories(dembench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dembench_cli PUBLIC dembench::adapters dembench::validation dembench::verification

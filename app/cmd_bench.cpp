@@ -9,30 +9,24 @@
 #include "bench_runner.hpp"
 #include "campaign_layout.hpp"
 #include "commands.hpp"
+#include "engine_list.hpp"
 #include "dembench/error.hpp"
 #include "dembench/subprocess.hpp"
+#include "dembench/validation/report.hpp"
 
 namespace dembench::cli {
 
 namespace {
 struct BenchArgs {
   BenchOptions options;
-  std::string engines = "reference,liggghts,yade";
+  std::string engines;  // empty: every installed engine
   std::string output = "bench.json";
   std::string check, from, plot;
 };
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string part; std::getline(ss, part, ',');)
-    if (!part.empty()) out.push_back(part);
-  return out;
-}
-
 void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
   ProcessSpec spec;
-  spec.argv = {"python3", (std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py").string(),
+  spec.argv = {validation::plot_python().string(), (std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py").string(),
                json.string(), png.string()};
   spec.log = png.string() + ".log";
   spec.timeout = std::chrono::seconds(120);
@@ -48,7 +42,7 @@ void register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "bench", "Per-step cost of each engine on the same replicated state (SPEC §10): particle-steps/s, "
                "ratios to reference_dem, and the exponent of cost per step against N.");
-  cmd->add_option("--engines", a->engines, "Comma-separated engines");
+  cmd->add_option("--engines", a->engines, "Comma-separated engines (default: every installed one)");
   cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',');
   cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(CLI::PositiveNumber);
   cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(CLI::PositiveNumber);
@@ -69,7 +63,7 @@ void register_bench(CLI::App& app) {
       r = bench_from_json(nlohmann::json::parse(read_file(a->from)), a->from);
     } else {
       auto o = a->options;
-      o.engines = split(a->engines);
+      o.engines = a->engines.empty() ? installed_engines("bench") : split_engine_list(a->engines);
       o.work_dir = std::filesystem::path(a->output).parent_path() / "bench.work";
       if (o.work_dir.is_relative()) o.work_dir = std::filesystem::absolute(o.work_dir);
       r = run_bench(o);

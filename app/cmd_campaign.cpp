@@ -7,6 +7,7 @@
 
 #include "campaign_runner.hpp"
 #include "commands.hpp"
+#include "engine_list.hpp"
 #include "dembench/error.hpp"
 
 namespace dembench::cli {
@@ -18,18 +19,6 @@ struct CampaignArgs {
   bool no_run = false, no_figures = false;
 };
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const auto end = s.find(',', start);
-    const auto part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!part.empty()) out.push_back(part);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return out;
-}
 }  // namespace
 
 void register_campaign(CLI::App& app) {
@@ -54,7 +43,7 @@ void register_campaign(CLI::App& app) {
     auto o = a->options;
     o.file = a->file;
     o.out = a->out;
-    o.engines = split_commas(a->engines);
+    o.engines = split_engine_list(a->engines);
     o.run = !a->no_run;
     o.figures = !a->no_figures;
     o.executable = std::filesystem::read_symlink("/proc/self/exe");

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "engine_list.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
 #include "dembench/verification/suite.hpp"
@@ -29,31 +30,11 @@ struct VerifyOptions {
   int timeout = 120;
 };
 
-std::vector<std::string> split_engines(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-// Default: every registered engine that is installed and runnable.
-std::vector<std::string> installed_engines() {
-  std::vector<std::string> out;
-  for (const auto& info : engine_registry()) {
-    const auto a = info.factory()->probe();
-    if (a.found && a.runnable) out.push_back(info.name);
-    else fmt::print(stderr, "verify: skipping {}: {}\n", info.name, a.reason.empty() ? "not runnable" : a.reason);
-  }
-  return out;
-}
-
 void run_verify(const VerifyOptions& o) {
   const fs::path root = DEMBENCH_SOURCE_DIR;
   const fs::path criteria = o.criteria.empty() ? root / "adapters/verification/criteria.toml" : o.criteria;
   const auto suite = verification::load_suite(criteria, root);
-  auto engines = o.engines.empty() ? installed_engines() : split_engines(o.engines);
+  auto engines = o.engines.empty() ? installed_engines("verify") : split_engine_list(o.engines);
   if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
   // reference first, so the *_vs_reference criteria have their baseline.
   std::stable_partition(engines.begin(), engines.end(), [](const auto& e) { return e == "reference"; });

@@ -13,6 +13,8 @@ PACKAGES=(
   # the engines under test, and what their drivers and the report use
   yade liggghts lammps openmpi-bin
   python3 python3-h5py python3-numpy python3-matplotlib
+  # headless browser for the report's rendering test
+  chromium
 )
 
 missing=()

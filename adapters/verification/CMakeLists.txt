@@ -15,12 +15,6 @@ target_link_libraries(dembench_verification
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 dembench_set_warnings(dembench_verification)
 
-# The `dembench` executable (app/) is defined after this folder; its link to
-# this library is deferred to the end of the top-level configure. This belongs
-# in app/CMakeLists.txt (owned by the lead), where it can replace this call.
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR}
-  CALL target_link_libraries dembench PRIVATE dembench::verification)
-
 if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(verification_theory_tests unit
     SOURCES tests/test_impact_theory.cpp

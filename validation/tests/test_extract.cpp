@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 
@@ -165,7 +166,7 @@ TEST(Extract, JsonRoundTripKeepsEveryValue) {
   s.contacts = true;
   s.frames = 40;
   const auto o = run(s);
-  const auto dir = std::filesystem::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp";
+  const auto dir = std::filesystem::path(DEMBENCH_BINARY_DIR) / ("validation_test_tmp_extract_" + std::to_string(::getpid()));
   const auto file = dir / "obs.json";
   dv::write_observables(file, o);
   const auto back = dv::read_observables(file);
@@ -206,7 +207,7 @@ TEST(Extract, TrajectoryFileWithCaseText) {
   t.header.case_name = c.name;
   t.header.case_sha256 = c.sha256();
   t.header.engine_version = "test";
-  const auto dir = std::filesystem::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / "file";
+  const auto dir = std::filesystem::path(DEMBENCH_BINARY_DIR) / ("validation_test_tmp_file_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "traj.h5";
   dembench::write_trajectory(file, t);

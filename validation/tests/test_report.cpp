@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,7 +30,7 @@ std::size_t count(const std::string& hay, const std::string& needle) {
 
 // DIR/<job>/<engine>/obs.json for two engines, one of them off on shear rate.
 fs::path make_campaign_dir(const std::string& name, bool shifted) {
-  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / name;
+  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   auto a = dv::testing::paper_like_campaign("alpha", 1.0, false, 21);
   auto b = dv::testing::paper_like_campaign("beta", 1.0, false, 22);
@@ -97,7 +98,7 @@ TEST(Report, FindsEveryObservablesFileAndFlagsDisagreement) {
 }
 
 TEST(Report, EmptyFolderIsASuiteError) {
-  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / "empty";
+  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / ("empty_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   dv::ReportOptions opt;

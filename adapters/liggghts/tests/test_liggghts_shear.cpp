@@ -19,13 +19,17 @@
 #include "dembench/reference_prepare.hpp"
 #include "dembench/trajectory.hpp"
 
+#include <unistd.h>
+
 namespace dembench {
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("dembench_liggghts_shear_" + name);
+  // The pid keeps tests that ctest runs side by side out of each other's folders.
+  const auto dir = fs::temp_directory_path() /
+                   ("dembench_liggghts_shear_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

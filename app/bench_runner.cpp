@@ -235,10 +235,14 @@ std::string format_bench_table(const BenchResult& r) {
 
 std::vector<std::string> check_against_baseline(const BenchResult& r, const nlohmann::json& b) {
   std::vector<std::string> failures;
-  const double bound = b.value("max_exponent", 1.2);
-  for (const auto& [e, v] : r.exponents)
+  // max_exponent: one bound for every engine, or {engine: bound} (others unbounded).
+  const auto& limits = b.contains("max_exponent") ? b["max_exponent"] : nlohmann::json(1.2);
+  for (const auto& [e, v] : r.exponents) {
+    if (limits.is_object() && !limits.contains(e)) continue;
+    const double bound = limits.is_object() ? limits[e].get<double>() : limits.get<double>();
     if (v.first > bound)
       failures.push_back(fmt::format("{}: cost per step grows as N^{:.3f}, above the bound {:.3f}.", e, v.first, bound));
+  }
   if (b.contains("reference_over_liggghts")) {
     const double base = b["reference_over_liggghts"].get<double>();
     const double tol = b.value("tolerance_fraction", 0.3);

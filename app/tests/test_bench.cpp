@@ -75,4 +75,9 @@ TEST(Bench, CheckPassesOnAMetBaselineAndFailsOnAMissedOne) {
   const auto f2 = check_against_baseline(steep, met);
   ASSERT_FALSE(f2.empty());
   EXPECT_NE(f2[0].find("reference: cost per step grows as N^1.400"), std::string::npos) << f2[0];
+  // Per-engine bounds: only the named engines are bounded.
+  const nlohmann::json per_engine{{"max_exponent", {{"liggghts", 1.2}}}};
+  EXPECT_TRUE(check_against_baseline(steep, per_engine).empty());
+  const nlohmann::json tight{{"max_exponent", {{"reference", 1.2}}}};
+  EXPECT_EQ(check_against_baseline(steep, tight).size(), 1u);
 }

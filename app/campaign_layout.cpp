@@ -1,8 +1,6 @@
 #include "campaign_layout.hpp"
 
-#include <fmt/format.h>
 #include <toml++/toml.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +8,7 @@
 
 #include "dembench/error.hpp"
 #include "dembench/trajectory.hpp"
+#include "dembench/validation/observables.hpp"
 
 namespace dembench::cli {
 
@@ -49,18 +48,6 @@ std::string state_key(const std::string& state_case) {
   return c.sha256().substr(0, 16);
 }
 
-void write_file_atomically(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  const fs::path tmp = file.string() + fmt::format(".tmp{}", getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw Error(fmt::format("{} could not be written.", tmp.string()));
-  }
-  fs::rename(tmp, file);
-}
-
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::stringstream ss;
@@ -72,7 +59,7 @@ void write_status(const JobPaths& p, const std::string& status, const std::strin
                   const std::string& reason, double wall_seconds) {
   nlohmann::json j{{"status", status}, {"case_sha256", case_sha256}, {"reason", reason},
                    {"wall_seconds", wall_seconds}};
-  write_file_atomically(p.status, j.dump(2) + "\n");
+  validation::write_text_atomically(p.status, j.dump(2) + "\n");
 }
 
 bool is_complete(const JobPaths& p, const std::string& case_sha256) {

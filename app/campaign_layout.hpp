@@ -30,8 +30,6 @@ struct CampaignLayout {
 std::string state_case_text(const CampaignJob& job);
 std::string state_key(const std::string& state_case);
 
-// Atomic small-file writes (temp file + rename).
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 std::string read_file(const std::filesystem::path& file);
 
 // status.json of a (job, engine): written last, so its presence with the

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "campaign_layout.hpp"
+#include "dembench/validation/observables.hpp"
 #include "dembench/campaign.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
@@ -220,7 +221,7 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
   check_engines(o.engines);
   FolderLock folder_lock(o.out);
   const CampaignLayout layout{o.out};
-  write_file_atomically(o.out / "campaign.toml", read_file(o.file));
+  validation::write_text_atomically(o.out / "campaign.toml", read_file(o.file));
 
   // Shared states: one per distinct state-defining case.
   std::map<std::string, std::string> state_text;  // key -> case text
@@ -228,7 +229,7 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
   for (const auto& job : camp.jobs) {
     const fs::path case_file = layout.job_case(job.name);
     if (!fs::exists(case_file) || read_file(case_file) != job.spec.source_text)
-      write_file_atomically(case_file, job.spec.source_text);
+      validation::write_text_atomically(case_file, job.spec.source_text);
     const std::string text = state_case_text(job);
     const std::string key = state_key(text);
     state_text[key] = text;
@@ -241,7 +242,7 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
     for (const auto& [key, text] : state_text) {
       const fs::path dir = layout.state_dir(key);
       if (fs::exists(dir / "state.h5")) continue;
-      write_file_atomically(dir / "case.toml", text);
+      validation::write_text_atomically(dir / "case.toml", text);
       Task t;
       t.label = "state " + key;
       t.log = dir / "prepare.log";
@@ -345,9 +346,9 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
     j.push_back({{"job", r.job}, {"engine", r.engine}, {"status", r.status}, {"reason", r.reason},
                  {"wall_seconds", r.wall_seconds}});
   }
-  write_file_atomically(o.out / "summary.json",
+  validation::write_text_atomically(o.out / "summary.json",
                         nlohmann::json{{"campaign", camp.name}, {"jobs", j}}.dump(2) + "\n");
-  write_file_atomically(o.out / "summary.md", summary_markdown(camp, records, o.engines));
+  validation::write_text_atomically(o.out / "summary.md", summary_markdown(camp, records, o.engines));
 
   if (!validation::find_observables(o.out).empty()) {
     validation::ReportOptions ro;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "campaign_layout.hpp"
+#include "dembench/validation/observables.hpp"
 #include "campaign_runner.hpp"
 #include "dembench/campaign.hpp"
 
@@ -15,16 +16,16 @@ fs::path emit_slurm(const CampaignOptions& o) {
   const Campaign camp = load_campaign(o.file);
   const CampaignLayout layout{fs::absolute(o.out)};
   const std::string exe = fs::absolute(o.executable).string();
-  write_file_atomically(layout.root / "campaign.toml", read_file(o.file));
+  validation::write_text_atomically(layout.root / "campaign.toml", read_file(o.file));
   std::map<std::string, std::string> states;
   std::string state_lines, run_lines;
   for (const auto& job : camp.jobs) {
-    write_file_atomically(layout.job_case(job.name), job.spec.source_text);
+    validation::write_text_atomically(layout.job_case(job.name), job.spec.source_text);
     const std::string text = state_case_text(job);
     const std::string key = state_key(text);
     if (states.emplace(key, text).second) {
       const fs::path dir = layout.state_dir(key);
-      write_file_atomically(dir / "case.toml", text);
+      validation::write_text_atomically(dir / "case.toml", text);
       state_lines += fmt::format("{} prepare {} -o {}\n", exe, (dir / "case.toml").string(),
                                  (dir / "state.h5").string());
     }
@@ -43,8 +44,8 @@ fs::path emit_slurm(const CampaignOptions& o) {
     }
   }
   const fs::path dir = layout.root / "slurm";
-  write_file_atomically(dir / "states.txt", state_lines);
-  write_file_atomically(dir / "runs.txt", run_lines);
+  validation::write_text_atomically(dir / "states.txt", state_lines);
+  validation::write_text_atomically(dir / "runs.txt", run_lines);
   auto array_script = [&](const char* name, const char* list, std::size_t count, int cpus) {
     return fmt::format(
         "#!/bin/bash\n#SBATCH --job-name=dembench-{name}\n#SBATCH --array=1-{n}\n"
@@ -56,16 +57,16 @@ fs::path emit_slurm(const CampaignOptions& o) {
         fmt::arg("list", list));
   };
   const auto count_lines = [](const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); };
-  write_file_atomically(dir / "states.sbatch", array_script("states", "states.txt", count_lines(state_lines), o.threads));
-  write_file_atomically(dir / "runs.sbatch", array_script("runs", "runs.txt", count_lines(run_lines), std::max(o.threads, o.ranks)));
+  validation::write_text_atomically(dir / "states.sbatch", array_script("states", "states.txt", count_lines(state_lines), o.threads));
+  validation::write_text_atomically(dir / "runs.sbatch", array_script("runs", "runs.txt", count_lines(run_lines), std::max(o.threads, o.ranks)));
   std::string engines;
   for (const auto& e : o.engines) engines += (engines.empty() ? "" : ",") + e;
-  write_file_atomically(dir / "report.sbatch",
+  validation::write_text_atomically(dir / "report.sbatch",
                         fmt::format("#!/bin/bash\n#SBATCH --job-name=dembench-report\n#SBATCH --output={}/report.out\n"
                                     "{} campaign {} --engines {} -o {} --no-run\n",
                                     dir.string(), exe, (layout.root / "campaign.toml").string(), engines,
                                     layout.root.string()));
-  write_file_atomically(dir / "submit.sh",
+  validation::write_text_atomically(dir / "submit.sh",
                         fmt::format("#!/bin/bash\n# Submits the three stages with dependencies.\nset -euo pipefail\ncd {}\n"
                                     "s=$(sbatch --parsable states.sbatch)\n"
                                     "r=$(sbatch --parsable --dependency=afterok:$s runs.sbatch)\n"

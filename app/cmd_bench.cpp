@@ -8,6 +8,7 @@
 
 #include "bench_runner.hpp"
 #include "campaign_layout.hpp"
+#include "dembench/validation/observables.hpp"
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/error.hpp"
@@ -67,7 +68,7 @@ void register_bench(CLI::App& app) {
       o.work_dir = std::filesystem::path(a->output).parent_path() / "bench.work";
       if (o.work_dir.is_relative()) o.work_dir = std::filesystem::absolute(o.work_dir);
       r = run_bench(o);
-      write_file_atomically(a->output, to_json(r).dump(2) + "\n");
+      validation::write_text_atomically(a->output, to_json(r).dump(2) + "\n");
       const std::filesystem::path png = a->plot.empty() ? std::filesystem::path(a->output).replace_extension(".png")
                                                          : std::filesystem::path(a->plot);
       plot(a->output, png);

@@ -122,8 +122,11 @@ BenchResult run_bench(const BenchOptions& o) {
   BenchResult r;
   r.environment = environment(o);
   const Case tile_case = load_case(o.case_file);
-  fmt::print(stderr, "bench: preparing the tile state from {}\n", o.case_file.string());
-  const State tile = prepare_shear_state(tile_case, {}, o.threads);
+  const State tile = [&] {
+    if (!o.state_file.empty()) return read_state(o.state_file);
+    fmt::print(stderr, "bench: preparing the tile state from {}\n", o.case_file.string());
+    return prepare_shear_state(tile_case, {}, o.threads);
+  }();
   const auto n0 = static_cast<long long>(tile.particles.size());
   for (const auto& engine_name : o.engines) {
     auto engine = make_engine(engine_name);

@@ -23,6 +23,7 @@ struct BenchOptions {
   int threads = 1;
   int ranks = 1;
   std::filesystem::path case_file;   // the tile: its state is replicated in x and z
+  std::filesystem::path state_file;  // the tile's prepared state; empty: prepare it
   std::filesystem::path work_dir;
   int timeout_seconds = 1800;
 };

@@ -89,7 +89,26 @@ std::string last_error_line(const fs::path& log) {
     found = tail.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     pos = end == std::string::npos ? tail.size() : end;
   }
-  if (!found.empty()) return found;
+  // The engine's own error line (LIGGGHTS "ERROR: ...", a Python
+  // "...Error: ...") says why; the dembench line only says that it failed.
+  std::string cause;
+  std::size_t start = 0;
+  while (start < tail.size()) {
+    const auto end = std::min(tail.find('\n', start), tail.size());
+    const std::string line = tail.substr(start, end - start);
+    if (line.rfind("dembench:", 0) != 0 &&
+        (line.rfind("ERROR", 0) == 0 || line.find("Error:") != std::string::npos))
+      cause = line;
+    start = end + 1;
+  }
+  if (!found.empty()) {
+    // EngineError's first line ends where its log tail begins.
+    const std::string lead = "; its last lines:";
+    if (found.size() >= lead.size() && found.compare(found.size() - lead.size(), lead.size(), lead) == 0)
+      found.replace(found.size() - lead.size(), lead.size(), ".");
+    return cause.empty() || found.find(cause) != std::string::npos ? found : found + " — " + cause;
+  }
+  if (!cause.empty()) return cause;
   const auto lines = tail_lines(log, 3);
   return lines.empty() ? "no output" : lines;
 }

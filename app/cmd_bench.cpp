@@ -12,8 +12,7 @@
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/error.hpp"
-#include "dembench/subprocess.hpp"
-#include "dembench/validation/report.hpp"
+#include "dembench/validation/plotting.hpp"
 
 namespace dembench::cli {
 
@@ -26,15 +25,15 @@ struct BenchArgs {
 };
 
 void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
-  ProcessSpec spec;
-  spec.argv = {validation::plot_python().string(), (std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py").string(),
-               json.string(), png.string()};
-  spec.log = png.string() + ".log";
-  spec.timeout = std::chrono::seconds(120);
-  const auto r = run_process(spec);
-  if (r.exit_code != 0)
-    throw Error(fmt::format("The bench plot could not be made; see {}:\n{}", spec.log.string(), tail_lines(spec.log, 10)));
-  std::filesystem::remove(spec.log);
+  validation::PlotScript p;
+  p.script = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py";
+  p.args = {json.string(), png.string()};
+  p.work_dir = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
+  p.log = png.string() + ".log";
+  p.timeout = std::chrono::seconds(120);
+  p.purpose = "the bench plot";
+  validation::run_plot_script(p);
+  std::filesystem::remove(p.log);
 }
 }  // namespace
 
@@ -50,6 +49,9 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--threads", a->options.threads, "Threads per engine")->check(CLI::PositiveNumber);
   cmd->add_option("--ranks", a->options.ranks, "MPI ranks for LIGGGHTS")->check(CLI::PositiveNumber);
   a->options.case_file = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml";
+  cmd->add_option("--state", a->options.state_file,
+                  "The tile case's prepared state (dembench prepare CASE -o STATE.h5); default: prepare it")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--case", a->options.case_file, "Tile case (its state is replicated in x and z)")
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", a->output, "Results JSON (schema in bench/README.md)");

@@ -4,6 +4,9 @@
 add_library(reference_dem
   src/neighbor_list.cpp
   src/simulation.cpp
+  src/integrate.cpp
+  src/rebuild.cpp
+  src/force_pass.cpp
   src/shear_cell_build.cpp
   src/shear_protocol.cpp
 )
@@ -12,6 +15,10 @@ target_include_directories(reference_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(reference_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 dembench_set_warnings(reference_dem)
+# errno from sqrt is never read and floating-point traps are never enabled;
+# GCC needs to be told both before it vectorises the blocked force pass
+# (roots and divisions under a select). Neither changes a result.
+target_compile_options(reference_dem PRIVATE -fno-math-errno -fno-trapping-math)
 
 if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(reference_dem_unit_tests unit

@@ -10,7 +10,13 @@ add_library(dembench_validation
   src/criteria.cpp
   src/checks.cpp
   src/agreement.cpp
+  src/rigidity.cpp
+  src/plotting.cpp
   src/report.cpp
+  src/report_series.cpp
+  src/report_figures.cpp
+  src/report_tables.cpp
+  src/report_rigidity.cpp
 )
 add_library(dembench::validation ALIAS dembench_validation)
 target_include_directories(dembench_validation PUBLIC
@@ -33,7 +39,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_fits.cpp
       tests/test_checks.cpp
       tests/test_report.cpp
-      
+      tests/test_rigidity.cpp
     LIBS dembench::validation
     TIMEOUT 120)
 endif()

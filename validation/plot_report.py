@@ -9,7 +9,8 @@ This script only draws; every number comes from the suite. It writes
 OUTDIR/<name>.png for every name in series["figures"]. Engines are told
 apart by colour, density ratios by marker (circle 2, triangle 3, square 6, as
 in the paper); constant-volume runs are drawn open, full-gravity runs with a
-cross.
+cross. The "rigidity" figure (only when the runs hold several rigidities κ,
+from series["rigidity"]) colours by κ and tells engines apart by marker.
 """
 import json
 import math
@@ -20,7 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.ticker import NullFormatter  # noqa: E402
+from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
 
 MARKERS = {2.0: "o", 3.0: "^", 6.0: "s"}
 COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -262,8 +263,149 @@ def fig5b(engines, path):
     finish(fig, ax, path)
 
 
-FIGURES = {"fig2a": fig2a, "fig2b": fig2b, "fig3": fig3, "fig4": fig4, "fig5a": fig5a,
-           "fig5b": fig5b}
+ENGINE_MARKERS = ["o", "s", "^", "D", "v", "P"]
+
+
+def kappa_colours(series):
+    """One colour per distinct kappa (over every engine), ordered by kappa."""
+    kappas = sorted({g["kappa"] for e in series for g in e["groups"] if finite(g["kappa"])})
+    cmap = plt.get_cmap("viridis")
+    n = max(1, len(kappas) - 1)
+    # The top of viridis is too pale on white: stop at 0.85.
+    return {k: cmap(0.85 * j / n) for j, k in enumerate(kappas)}
+
+
+def kappa_label(g):
+    scales = ", ".join(f"{s:.3g}" for s in g["stiffness_scales"])
+    return f'κ = {g["kappa"]:.3g}' + (f" (scale {scales})" if scales else "")
+
+
+def against_kappa(ax, series, value, error, label=None, marker_of=None, offset=1.0):
+    """Per engine, value(group) against kappa with error bars; returns points drawn."""
+    drawn = 0
+    for k, e in enumerate(series):
+        xs, ys, es = [], [], []
+        for g in e["groups"]:
+            v, u = value(g), error(g)
+            if finite(g["kappa"], v):
+                xs.append(g["kappa"] * offset)
+                ys.append(v)
+                es.append(u if finite(u) else 0.0)
+        if not xs:
+            continue
+        m = marker_of(k) if marker_of else ENGINE_MARKERS[k % len(ENGINE_MARKERS)]
+        lab = f'{e["name"]}{": " + label if label else ""}'
+        ax.errorbar(xs, ys, yerr=es, marker=m, linestyle="-", linewidth=0.7, markersize=5,
+                    capsize=2, color=COLOURS[k % len(COLOURS)], label=lab)
+        drawn += len(xs)
+    return drawn
+
+
+def rigidity(series, path):
+    """z(I), phi(I), mu_eff(I) coloured by kappa; I_c, beta and phi(I_c) against kappa."""
+    fig, axes = plt.subplots(2, 3, figsize=(13.0, 7.5))
+    (az, aphi, amu), (aic, abeta, aphic) = axes
+    colour = kappa_colours(series)
+    i_all = [r["I"] for e in series for g in e["groups"] for r in g["runs"]
+             if finite(r.get("I")) and r["I"] > 0]
+    for k, e in enumerate(series):
+        m = ENGINE_MARKERS[k % len(ENGINE_MARKERS)]
+        for g in e["groups"]:
+            c = colour.get(g["kappa"], "0.5")
+            lab = f'{e["name"]}, {kappa_label(g)}'
+            for ax, key in ((az, "z"), (aphi, "phi"), (amu, "mu")):
+                pts = [(r["I"], r[key], r.get(key + "_err")) for r in g["runs"]
+                       if finite(r.get("I"), r.get(key))]
+                if not pts:
+                    continue
+                ax.errorbar([p[0] for p in pts], [p[1] for p in pts],
+                            yerr=[p[2] if finite(p[2]) else 0.0 for p in pts], color=c,
+                            marker=m, markersize=3.5, linestyle="none", linewidth=0.5,
+                            alpha=0.85, label=lab if ax is az else None)
+            if not i_all:
+                continue
+            xs = geomspace(min(i_all), max(i_all))
+            t = g["transition"]
+            if t["ok"]:
+                az.plot(xs, [z_model(t, x) for x in xs], color=c, linewidth=0.9)
+                for ax in (az, aphi, amu):
+                    ax.axvline(t["i_c"], color=c, linewidth=0.6, linestyle=":")
+                if finite(g.get("phi_at_ic")):
+                    aphi.plot([t["i_c"]], [g["phi_at_ic"]], marker="*", color=c, markersize=10,
+                              markeredgecolor="k", markeredgewidth=0.5, linestyle="none")
+            mf = g["mu_fit"]
+            if mf["ok"]:
+                us = [math.log(x) - math.log(mf["i_sat"]) for x in xs]
+                amu.plot(xs, [mf["level"] + (mf["slope_lo"] if u < 0 else mf["slope_hi"]) * u
+                              for u in us], color=c, linewidth=0.9)
+    for ax, name in ((az, "z"), (aphi, "φ"), (amu, "μ_eff")):
+        ax.set_xlabel("I")
+        ax.set_ylabel(name)
+        ax.set_xscale("log")
+    az.set_yscale("log")
+    az.set_title("coordination number (dotted: I_c per κ)")
+    aphi.axhline(0.52, color="0.5", linewidth=0.6, linestyle="--")
+    aphi.set_title("packing fraction (star: φ at I_c)")
+    amu.set_title("effective friction with two-segment fits")
+
+    n = against_kappa(aic, series, lambda g: g["transition"]["i_c"] if g["transition"]["ok"] else None,
+                      lambda g: g["transition"].get("i_c_se"), label="I_c (z)")
+    against_kappa(aic, series, lambda g: g["mu_fit"]["i_sat"] if g["mu_fit"]["ok"] else None,
+                  lambda g: g["mu_fit"].get("i_sat_err"), label="I_sat (μ_eff)",
+                  marker_of=lambda k: "x", offset=1.03)
+    aic.axhline(0.5, color="0.5", linewidth=0.6, linestyle="--")
+    aic.set_ylabel("I at the transition")
+    aic.set_title("z breakpoint I_c and μ_eff saturation")
+    empty_note(aic, n)
+    n = against_kappa(abeta, series, lambda g: g["beta"]["beta"] if g["beta"]["ok"] else None,
+                      lambda g: g["beta"].get("beta_err"))
+    abeta.axhline(1.0, color="0.5", linewidth=0.6, linestyle="--")
+    abeta.set_ylabel("β (Eq. 9)")
+    abeta.set_title("β fitted per κ")
+    empty_note(abeta, n)
+    n = against_kappa(aphic, series, lambda g: g.get("phi_at_ic"), lambda g: g.get("phi_at_ic_err"))
+    aphic.axhline(0.52, color="0.5", linewidth=0.6, linestyle="--")
+    aphic.set_ylabel("φ(I_c)")
+    aphic.set_title("packing fraction at the transition")
+    empty_note(aphic, n)
+    kappas = sorted(colour)
+    for ax in (aic, abeta, aphic):
+        ax.set_xscale("log")
+        ax.set_xlabel("κ = (Y*/P)^(2/3)")
+        # κ often spans less than a decade: label the measured κ themselves.
+        if kappas:
+            ax.set_xticks(kappas)
+            ax.set_xticklabels([f"{k:.4g}" for k in kappas], fontsize=7)
+            ax.set_xlim(kappas[0] / 1.3, kappas[-1] * 1.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=6)
+    if az.get_legend_handles_labels()[0]:
+        fig.legend(*az.get_legend_handles_labels(), fontsize=7, loc="upper center",
+                   ncol=min(4, len(az.get_legend_handles_labels()[0])),
+                   bbox_to_anchor=(0.5, 1.0))
+    for a in fig.axes:
+        if a.get_xscale() == "log":
+            a.xaxis.set_minor_formatter(NullFormatter())
+    # z spans about one decade: label its minor ticks too, in plain numbers.
+    plain = FuncFormatter(lambda v, _: f"{v:.2g}")
+    az.yaxis.set_major_formatter(plain)
+    az.yaxis.set_minor_formatter(plain)
+    az.tick_params(axis="y", which="minor", labelsize=7)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+# Each figure reads the part of the series it draws.
+FIGURES = {
+    "fig2a": lambda s, p: fig2a(s["engines"], p),
+    "fig2b": lambda s, p: fig2b(s["engines"], p),
+    "fig3": lambda s, p: fig3(s["engines"], p),
+    "fig4": lambda s, p: fig4(s["engines"], p),
+    "fig5a": lambda s, p: fig5a(s["engines"], p),
+    "fig5b": lambda s, p: fig5b(s["engines"], p),
+    "rigidity": lambda s, p: rigidity(s.get("rigidity", []), p),
+}
 
 
 def main(argv):
@@ -274,12 +416,11 @@ def main(argv):
         series = json.load(f)
     out = argv[2]
     os.makedirs(out, exist_ok=True)
-    engines = series["engines"]
     for name in series["figures"]:
         if name not in FIGURES:
             print(f"plot_report.py: unknown figure '{name}'", file=sys.stderr)
             return 2
-        FIGURES[name](engines, os.path.join(out, name + ".png"))
+        FIGURES[name](series, os.path.join(out, name + ".png"))
     return 0
 
 

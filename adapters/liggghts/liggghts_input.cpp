@@ -1,6 +1,6 @@
 // Deck and read_data file for LIGGGHTS 3.8 (SPEC §3-§4, ENGINES.md). The
 // deck keeps the suite's axes (x flow, y vertical, z transverse): LIGGGHTS
-// runs `boundary p f p` with y vertical, so no axis mapping is needed on the
+// runs `boundary p fm p` with y vertical, so no axis mapping is needed on the
 // way in or out.
 #include "liggghts_input.hpp"
 
@@ -300,8 +300,10 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
   const double z0 = zmin < -1e-9 * lz ? -0.5 * lz : 0.0;
   b.x = {x0, x0 + lx};
   b.z = {z0, z0 + lz};
-  // Room above the top wall for dilation under shear; atoms that leave a
-  // fixed boundary are lost and the run fails, never silently.
+  // The top of the box is shrink-wrapped (`boundary p fm p`): under shear the
+  // bed can dilate far (steel intruders in the quick campaign lifted the wall
+  // by 8 d in every engine), and a fixed top lost the wall's atoms. The
+  // bottom stays fixed, so an atom that leaves through it fails the run.
   b.y = {ymin - rmax, ymax + std::max(0.5 * (ymax - ymin), 4.0 * rmax)};
   Vec3List x = f.position;
   for (auto& xi : x) {
@@ -355,7 +357,7 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
   }
 
   const double skin = dq.skin > 0.0 ? dq.skin : 0.1 * sh.geometry.diameter;
-  std::string d = common_head(c, s, plan.types, "p f p", skin, plan.dt, plan.ranks);
+  std::string d = common_head(c, s, plan.types, "p fm p", skin, plan.dt, plan.ranks);
   const std::string bed = type_list(plan.types, ParticleKind::bed);
   const std::string intr = type_list(plan.types, ParticleKind::intruder);
   d += fmt::format("group bottom type{}\n", type_list(plan.types, ParticleKind::wall_bottom));

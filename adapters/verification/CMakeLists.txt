@@ -12,7 +12,9 @@ target_include_directories(dembench_verification PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(dembench_verification
   PUBLIC dembench::adapters dembench::common
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  # validation depends on common alone, so this adds no cycle; it owns the
+  # one Python/matplotlib launcher (run_plot_script) the plots use.
+  PRIVATE dembench::validation fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 dembench_set_warnings(dembench_verification)
 
 if(DEMBENCH_BUILD_TESTS)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace rdem {
 namespace {
@@ -15,10 +16,20 @@ bool excluded(const ParticleView& p, std::int32_t i, std::int32_t j) {
   return p.group[i] != 0 && p.group[j] != 0;
 }
 
+// Coordinates through the view's stride.
+struct At {
+  const ParticleView& p;
+  [[nodiscard]] double x(std::int32_t i) const { return p.x[static_cast<std::ptrdiff_t>(i) * p.stride]; }
+  [[nodiscard]] double y(std::int32_t i) const { return p.y[static_cast<std::ptrdiff_t>(i) * p.stride]; }
+  [[nodiscard]] double z(std::int32_t i) const { return p.z[static_cast<std::ptrdiff_t>(i) * p.stride]; }
+  [[nodiscard]] double r(std::int32_t i) const { return p.radius[static_cast<std::ptrdiff_t>(i) * p.stride]; }
+};
+
 double distance2(const ParticleView& p, const Domain& d, std::int32_t i, std::int32_t j) {
-  double dx = p.x[i] - p.x[j];
-  const double dy = p.y[i] - p.y[j];
-  double dz = p.z[i] - p.z[j];
+  const At at{p};
+  double dx = at.x(i) - at.x(j);
+  const double dy = at.y(i) - at.y(j);
+  double dz = at.z(i) - at.z(j);
   if (d.periodic_x) dx = minimum_image(dx, d.lx, 1.0 / d.lx);
   if (d.periodic_z) dz = minimum_image(dz, d.lz, 1.0 / d.lz);
   return dx * dx + dy * dy + dz * dz;
@@ -29,20 +40,21 @@ double distance2(const ParticleView& p, const Domain& d, std::int32_t i, std::in
 void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) {
   px_ = d.periodic_x;
   pz_ = d.periodic_z;
+  const At at{p};
   double lo[3] = {0, 0, 0};
   double hi[3] = {0, 0, 0};
   if (p.n > 0) {
-    lo[0] = hi[0] = p.x[0];
-    lo[1] = hi[1] = p.y[0];
-    lo[2] = hi[2] = p.z[0];
+    lo[0] = hi[0] = at.x(0);
+    lo[1] = hi[1] = at.y(0);
+    lo[2] = hi[2] = at.z(0);
   }
   for (std::int32_t i = 1; i < p.n; ++i) {
-    lo[0] = std::min(lo[0], p.x[i]);
-    hi[0] = std::max(hi[0], p.x[i]);
-    lo[1] = std::min(lo[1], p.y[i]);
-    hi[1] = std::max(hi[1], p.y[i]);
-    lo[2] = std::min(lo[2], p.z[i]);
-    hi[2] = std::max(hi[2], p.z[i]);
+    lo[0] = std::min(lo[0], at.x(i));
+    hi[0] = std::max(hi[0], at.x(i));
+    lo[1] = std::min(lo[1], at.y(i));
+    hi[1] = std::max(hi[1], at.y(i));
+    lo[2] = std::min(lo[2], at.z(i));
+    hi[2] = std::max(hi[2], at.z(i));
   }
   // A periodic axis is cut into whole cells of at least cell_size; positions
   // are wrapped by the caller, so [0, L) covers them.
@@ -61,11 +73,12 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   cell_of_.resize(static_cast<std::size_t>(p.n));
   start_.assign(static_cast<std::size_t>(cell_count()) + 1, 0);
   for (std::int32_t i = 0; i < p.n; ++i) {
-    const std::int32_t cx = clamp_index((p.x[i] - x_lo_) * inv_wx_, nx_);
-    const std::int32_t cy = clamp_index((p.y[i] - y_lo_) * inv_wy_, ny_);
-    const std::int32_t cz = clamp_index((p.z[i] - z_lo_) * inv_wz_, nz_);
+    const std::int32_t cx = clamp_index((at.x(i) - x_lo_) * inv_wx_, nx_);
+    const std::int32_t cy = clamp_index((at.y(i) - y_lo_) * inv_wy_, ny_);
+    const std::int32_t cz = clamp_index((at.z(i) - z_lo_) * inv_wz_, nz_);
     // y slowest, then z, then x: rows of the bed stay together in memory.
-    // (A Morton numbering measured no faster here, at 1e4 and 1e5.)
+    // (Measured against the longest axis slowest and, earlier, a Morton
+    // numbering: neither was faster, at 1e4 or 1e5.)
     const std::int32_t c = (cy * nz_ + cz) * nx_ + cx;
     cell_of_[static_cast<std::size_t>(i)] = c;
     ++start_[static_cast<std::size_t>(c) + 1];
@@ -76,6 +89,14 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   for (std::int32_t i = 0; i < p.n; ++i) {
     sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)])]++)] = i;
   }
+}
+
+void CellGrid::follow_sort() {
+  std::vector<std::int32_t> cells(cell_of_.size());
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    cells[k] = cell_of_[static_cast<std::size_t>(sorted_[k])];
+  cell_of_.swap(cells);
+  std::iota(sorted_.begin(), sorted_.end(), 0);
 }
 
 void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const {
@@ -112,14 +133,22 @@ void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const 
 void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid& grid,
                          double skin, NeighborList& list) {
   const auto n = static_cast<std::size_t>(p.n);
+  const At at{p};
   list.offset.assign(n + 1, 0);
-  list.entries.clear();
-  list.entries.reserve(n * 8);
-  const double inv_lx = 1.0 / d.lx;
-  const double inv_lz = 1.0 / d.lz;
+  const double inv_lx = d.periodic_x ? 1.0 / d.lx : 0.0;  // 0: minimum image is a no-op
+  const double inv_lz = d.periodic_z ? 1.0 / d.lz : 0.0;
   const auto& start = grid.start();
   const auto& sorted = grid.sorted();
   const auto& cell_of = grid.cell_of();
+  std::int32_t max_occupancy = 0;
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) max_occupancy = std::max(max_occupancy, start[c + 1] - start[c]);
+  // The candidate loop writes every candidate and advances only past pairs
+  // that are in range, so it has no unpredictable branch; the list is kept
+  // long enough for one particle's worth of candidates past the end.
+  const std::size_t headroom = 27 * static_cast<std::size_t>(max_occupancy);
+  auto& out = list.entries;
+  if (out.size() < n * 4 + headroom) out.resize(n * 4 + headroom);
+  std::size_t count = 0;
   std::vector<std::int32_t> cells;
   cells.reserve(27);
   std::int32_t cached_cell = -1;
@@ -129,7 +158,9 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
       grid.neighbours(c, cells);
       cached_cell = c;
     }
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin;
+    if (out.size() < count + headroom) out.resize(2 * (count + headroom));
+    NeighborEntry* dst = out.data();
+    const double xi = at.x(i), yi = at.y(i), zi = at.z(i), ri = at.r(i) + skin;
     const bool wall_i = p.group[i] != 0;
     // Each pair once: from the lower of the two cells, or within a cell
     // from the lower particle. The pair's row is i's, whichever index is lower.
@@ -139,23 +170,24 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
       const std::int32_t e = start[static_cast<std::size_t>(nc) + 1];
       for (std::int32_t k = b; k < e; ++k) {
         const std::int32_t j = sorted[static_cast<std::size_t>(k)];
-        if (nc == c && j <= i) continue;
-        if (wall_i && p.group[j] != 0) continue;
-        double dx = xi - p.x[j];
-        const double dy = yi - p.y[j];
-        double dz = zi - p.z[j];
-        if (d.periodic_x) dx = minimum_image(dx, d.lx, inv_lx);
-        if (d.periodic_z) dz = minimum_image(dz, d.lz, inv_lz);
-        const double cut = ri + p.radius[j];
-        if (dx * dx + dy * dy + dz * dz < cut * cut) {
-          NeighborEntry en;
-          en.j = j;
-          list.entries.push_back(en);
-        }
+        double dx = xi - at.x(j);
+        const double dy = yi - at.y(j);
+        double dz = zi - at.z(j);
+        dx = minimum_image(dx, d.lx, inv_lx);
+        dz = minimum_image(dz, d.lz, inv_lz);
+        const double cut = ri + at.r(j);
+        const bool keep = (dx * dx + dy * dy + dz * dz < cut * cut) & (nc != c || j > i) &
+                          !(wall_i && p.group[j] != 0);
+        NeighborEntry& en = dst[count];
+        en.j = j;
+        en.i = i;
+        en.shear[0] = en.shear[1] = en.shear[2] = 0.0;
+        count += keep ? 1 : 0;
       }
     }
-    list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(list.entries.size());
+    list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);
   }
+  out.resize(count);
 }
 
 std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,

@@ -97,5 +97,37 @@ TEST(NeighbourList, SmallPeriodicBoxListsEachPairOnce) {
   EXPECT_EQ(listed, brute(sim, c.skin));
 }
 
+// Reordering follows the grid instead of re-binning: the result must equal
+// a fresh binning of the permuted particles.
+TEST(NeighbourList, FollowingTheSortEqualsRebinning) {
+  const auto gas = random_gas(500, 0.2, 0.1, 0.15, 11);
+  std::vector<double> x, y, z, r;
+  std::vector<std::uint8_t> g;
+  for (const auto& q : gas) {
+    x.push_back(q.x[0]);
+    y.push_back(q.x[1]);
+    z.push_back(q.x[2]);
+    r.push_back(q.radius);
+    g.push_back(0);
+  }
+  const Domain d{0.2, 0.15, true, true};
+  const auto n = static_cast<std::int32_t>(x.size());
+  CellGrid grid;
+  grid.assign(ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}, d, 0.025);
+  const std::vector<std::int32_t> order = grid.sorted();
+  auto permuted = [&](const std::vector<double>& v) {
+    std::vector<double> out;
+    for (const std::int32_t k : order) out.push_back(v[static_cast<std::size_t>(k)]);
+    return out;
+  };
+  const auto px = permuted(x), py = permuted(y), pz = permuted(z), pr = permuted(r);
+  grid.follow_sort();
+  CellGrid fresh;
+  fresh.assign(ParticleView{px.data(), py.data(), pz.data(), pr.data(), g.data(), n}, d, 0.025);
+  EXPECT_EQ(grid.cell_of(), fresh.cell_of());
+  EXPECT_EQ(grid.sorted(), fresh.sorted());
+  EXPECT_EQ(grid.start(), fresh.start());
+}
+
 }  // namespace
 }  // namespace rdem

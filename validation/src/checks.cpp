@@ -406,22 +406,33 @@ bool SuiteResult::any_failed() const {
                      [](const CheckResult* c) { return c->status == CheckStatus::fail; });
 }
 
+EngineAnalysis analyse_runs(const std::vector<Observables>& runs,
+                            const std::vector<std::size_t>& idx, const Criteria& criteria,
+                            const std::string& engine) {
+  EngineAnalysis ea;
+  ea.engine = engine;
+  ea.runs = idx;
+  std::vector<Row> rows;
+  for (auto i : idx) rows.push_back(row_of(runs.at(i)));
+  check_collapse(criteria, rows, ea);
+  check_density(criteria, rows, ea);
+  check_transition(criteria, rows, ea);
+  check_beta(criteria, rows, ea);
+  return ea;
+}
+
+const CheckResult* EngineAnalysis::check(const std::string& id) const {
+  const auto it = std::find_if(checks.begin(), checks.end(),
+                               [&](const CheckResult& c) { return c.id == id; });
+  return it == checks.end() ? nullptr : &*it;
+}
+
 SuiteResult run_checks(const std::vector<Observables>& runs, const Criteria& criteria) {
   SuiteResult out;
   std::map<std::string, std::vector<std::size_t>> by_engine;
   for (std::size_t i = 0; i < runs.size(); ++i) by_engine[runs[i].run.engine].push_back(i);
-  for (const auto& [engine, idx] : by_engine) {
-    EngineAnalysis ea;
-    ea.engine = engine;
-    ea.runs = idx;
-    std::vector<Row> rows;
-    for (auto i : idx) rows.push_back(row_of(runs[i]));
-    check_collapse(criteria, rows, ea);
-    check_density(criteria, rows, ea);
-    check_transition(criteria, rows, ea);
-    check_beta(criteria, rows, ea);
-    out.engines.push_back(std::move(ea));
-  }
+  for (const auto& [engine, idx] : by_engine)
+    out.engines.push_back(analyse_runs(runs, idx, criteria, engine));
   compare_engines(runs, criteria, out);
   return out;
 }

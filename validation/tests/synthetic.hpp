@@ -56,4 +56,18 @@ std::vector<Observables> paper_like_campaign(const std::string& engine, double b
                                              bool by_gbar, std::uint64_t seed,
                                              double noise = 0.02);
 
+// The same campaign with its law's breakpoint and beta set, at one rigidity:
+// z(I) breaks at i_c, mu_eff saturates and phi = 0.52 there. Runs record
+// kappa and stiffness_scale (NaN: not recorded), and their case names and
+// hashes carry kappa so that sets at several rigidities can share a folder.
+struct PaperLaw {
+  double i_c = 0.5;
+  double beta = 1.0;
+  double kappa = kNaN;
+  double stiffness_scale = kNaN;
+};
+std::vector<Observables> paper_like_campaign(const std::string& engine, const PaperLaw& law,
+                                             bool by_gbar, std::uint64_t seed,
+                                             double noise = 0.02);
+
 }  // namespace dembench::validation::testing

@@ -44,6 +44,20 @@ fs::path make_campaign_dir(const std::string& name, bool shifted) {
   return dir;
 }
 
+// DIR/<job>/alpha/obs.json for one engine at each of the given rigidities.
+fs::path make_kappa_dir(const std::string& name, const std::vector<dv::testing::PaperLaw>& laws) {
+  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::uint64_t seed = 70;
+  for (const auto& law : laws)
+    for (const auto& o : dv::testing::paper_like_campaign("alpha", law, false, seed++))
+      dv::write_observables(dir / o.run.case_name / "alpha" / "obs.json", o);
+  return dir;
+}
+
+const dv::testing::PaperLaw kSoft{0.3, 1.0, 1840.0, 290.0};
+const dv::testing::PaperLaw kStiff{0.6, 1.4, 8540.0, 29.0};
+
 // The project's criteria with fewer bootstrap resamples (quick in Debug).
 fs::path quick_criteria(const fs::path& dir) {
   std::ifstream in(fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "criteria.toml");
@@ -185,4 +199,62 @@ TEST(Report, RendersInHeadlessChromium) {
   ASSERT_TRUE(verdict.has_value());
   EXPECT_NE(verdict->find("not-blank"), std::string::npos) << *verdict;
   EXPECT_EQ(verdict->find("Traceback"), std::string::npos) << *verdict;
+}
+
+// Two rigidities: the section, one row per κ with the group's own I_c and β,
+// in the HTML and in the Markdown summary; the per-κ verdicts stay out of
+// the totals.
+TEST(Report, ShowsRigiditySeriesForSeveralKappas) {
+  const fs::path dir = make_kappa_dir("report_kappa", {kStiff, kSoft});
+  dv::ReportOptions opt;
+  opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
+  opt.figures = false;
+  const auto r = dv::write_report(opt);
+  EXPECT_EQ(r.runs, 144U);
+  const std::string html = slurp(r.html);
+  ASSERT_EQ(count(html, "<h2 id=rigidity-series>Rigidity series</h2>"), 1U);
+  const std::string section = html.substr(html.find("id=rigidity-series"));
+  EXPECT_NE(section.find("<tr><td>1840</td><td>290</td><td>72</td>"), std::string::npos);
+  EXPECT_NE(section.find("<tr><td>8540</td><td>29</td><td>72</td>"), std::string::npos);
+  EXPECT_NE(section.find("<th>I_c (z breakpoint)</th>"), std::string::npos);
+  EXPECT_NE(section.find("<th>β (Eq. 9)</th>"), std::string::npos);
+  EXPECT_EQ(html.find("id=\"rigidity\""), std::string::npos);  // no figures requested
+  EXPECT_NE(r.markdown_text.find("## Rigidity series"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| 1840 | 290 | 72 |"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| 8540 | 29 | 72 |"), std::string::npos);
+  // Totals count each claim once per engine: one engine, as many rows as the
+  // check table (the rows before the rigidity section).
+  const std::string checks_md = r.markdown_text.substr(0, r.markdown_text.find("## Rigidity series"));
+  EXPECT_EQ(count(checks_md, "\n| alpha |"), r.passed + r.failed + r.skipped);
+}
+
+TEST(Report, OneKappaHasNoRigiditySection) {
+  const fs::path dir = make_kappa_dir("report_one_kappa", {kSoft});
+  dv::ReportOptions opt;
+  opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
+  opt.figures = false;
+  const auto r = dv::write_report(opt);
+  const std::string html = slurp(r.html);
+  EXPECT_EQ(html.find("Rigidity series"), std::string::npos);
+  EXPECT_EQ(r.markdown_text.find("Rigidity series"), std::string::npos);
+  EXPECT_NE(html.find("<td>1840</td>"), std::string::npos);  // κ still in the runs table
+}
+
+TEST(Report, EmbedsTheRigidityFigure) {
+  if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
+  const fs::path dir = make_kappa_dir("report_kappa_plot", {kStiff, kSoft});
+  dv::ReportOptions opt;
+  opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
+  const auto r = dv::write_report(opt);
+  EXPECT_EQ(r.figures.size(), dv::report_figures().size() + 1);
+  const std::string html = slurp(r.html);
+  EXPECT_EQ(count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), dv::report_figures().size() + 1);
+  const auto section = html.find("id=rigidity-series");
+  const auto figure = html.find("id=\"rigidity\"");
+  ASSERT_NE(section, std::string::npos);
+  ASSERT_NE(figure, std::string::npos);
+  EXPECT_GT(figure, section);  // drawn in its section, after the tables
 }

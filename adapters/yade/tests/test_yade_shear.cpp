@@ -249,34 +249,4 @@ TEST(YadeShearQuick, EndToEndFromTheSharedState) {
   }
 }
 
-// Loop time per step on the paper case, YADE beside the other engines that
-// run here (benchmark mode: no output). A measurement, not a check: run with
-// --gtest_also_run_disabled_tests; preparing the state takes many minutes.
-TEST(YadeShearPaper, DISABLED_LoopTimePerStep) {
-  const auto c = dembench::load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_paper.toml");
-  const auto state = shared_state(c);
-  const long long steps = std::getenv("DEMBENCH_BENCH_STEPS") ? std::atoll(std::getenv("DEMBENCH_BENCH_STEPS")) : 1000;
-  for (const char* name : {"yade", "reference", "liggghts"}) {
-    const auto engine = dembench::make_engine(name);
-    if (!engine->probe().runnable) {
-      std::printf("%s: not runnable in this build\n", name);
-      continue;
-    }
-    dembench::RunOptions o;
-    o.write_output = false;
-    o.max_steps = steps;
-    o.work_dir = fs::temp_directory_path() / ("dembench_paper_bench_" + std::string(name));
-    try {
-      const auto r = engine->run(c, state, o.work_dir / "none.h5", o);
-      std::printf("%s: %zu particles, %lld steps, loop %.3f s, %.3f ms/step, %.3g particle-steps/s\n", name,
-                  state.particles.size(), static_cast<long long>(r.timing.steps), r.timing.loop_seconds,
-                  1e3 * r.timing.loop_seconds / static_cast<double>(r.timing.steps),
-                  static_cast<double>(r.timing.steps) * static_cast<double>(state.particles.size()) /
-                      r.timing.loop_seconds);
-    } catch (const std::exception& e) {
-      std::printf("%s: failed: %s\n", name, e.what());
-    }
-  }
-}
-
 }  // namespace

@@ -96,6 +96,8 @@ inline NormalForce hertz_normal(const HertzCoefficients& c, double r_eff, double
 // shear += vt dt, projected onto the tangent plane; F_t = -kt shear - gt vt,
 // capped at mu |fn| by rescaling the spring (no damping while sliding).
 // n and vt are 3-arrays; ft receives the force on i. Returns true if sliding.
+// Both outcomes are computed and one is selected, with the same operations
+// as the branch in LIGGGHTS: the force pass then has no branch and vectorises.
 inline bool tangential_history(double* shear, const double* n, const double* vt, double dt,
                                double kt, double gamma_t, double mu, double fn,
                                bool update_history, double* ft) {
@@ -109,28 +111,20 @@ inline bool tangential_history(double* shear, const double* n, const double* vt,
     shear[2] -= rsht * n[2];
   }
   const double shr2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-  ft[0] = -kt * shear[0];
-  ft[1] = -kt * shear[1];
-  ft[2] = -kt * shear[2];
   const double ft_friction = mu * std::fabs(fn);
-  // |kt shear| > mu |fn|, compared squared: the root is needed only to slide.
-  if (kt * kt * shr2 > ft_friction * ft_friction) {
-    // shear is non-zero here, because ft_friction >= 0.
-    const double ratio = ft_friction / (kt * std::sqrt(shr2));
-    ft[0] *= ratio;
-    ft[1] *= ratio;
-    ft[2] *= ratio;
-    if (update_history) {
-      shear[0] = -ft[0] / kt;
-      shear[1] = -ft[1] / kt;
-      shear[2] = -ft[2] / kt;
-    }
-    return true;
+  // |kt shear| > mu |fn|, compared squared: the root matters only when sliding
+  // (when shr2 = 0 the ratio is inf or NaN and is not selected).
+  const bool sliding = kt * kt * shr2 > ft_friction * ft_friction;
+  const double ratio = ft_friction / (kt * std::sqrt(shr2));
+  for (int q = 0; q < 3; ++q) {
+    const double spring = -kt * shear[q];
+    const double capped = spring * ratio;
+    const double sticking = spring - gamma_t * vt[q];
+    const double slipped = -capped / kt;  // evaluated unconditionally: a select, not a branch
+    ft[q] = sliding ? capped : sticking;
+    if (update_history) shear[q] = sliding ? slipped : shear[q];
   }
-  ft[0] -= gamma_t * vt[0];
-  ft[1] -= gamma_t * vt[1];
-  ft[2] -= gamma_t * vt[2];
-  return false;
+  return sliding;
 }
 
 // Relative velocity at the contact, tangential part (surface_model_default.h):

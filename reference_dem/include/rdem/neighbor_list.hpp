@@ -20,9 +20,12 @@ inline double minimum_image(double d, double l, double inv_l) {
   return d - l * __builtin_rint(d * inv_l);
 }
 
+// 32 bytes, two to a cache line. The row particle i is kept beside j so the
+// force pass can treat the list as one flat stream of pairs, in blocks that
+// cross row boundaries.
 struct NeighborEntry {
   std::int32_t j = 0;
-  std::int32_t unused = 0;
+  std::int32_t i = 0;
   double shear[3] = {0.0, 0.0, 0.0};
 };
 
@@ -46,6 +49,8 @@ struct NeighborList {
   }
 };
 
+// Particle i's coordinate is x[i * stride]: plain arrays have stride 1,
+// the engine's packed {x, y, z, r} records stride 4.
 struct ParticleView {
   const double* x;
   const double* y;
@@ -53,6 +58,7 @@ struct ParticleView {
   const double* radius;
   const std::uint8_t* group;  // pairs of two non-free particles are excluded
   std::int32_t n;
+  std::int32_t stride = 1;
 };
 
 // Cell grid of cubes no smaller than cell_size covering the particles.
@@ -64,6 +70,9 @@ class CellGrid {
   [[nodiscard]] const std::vector<std::int32_t>& start() const { return start_; }
   // Particles sorted by cell, stable in particle order.
   [[nodiscard]] const std::vector<std::int32_t>& sorted() const { return sorted_; }
+  // After the caller has permuted the particles into sorted() order, the
+  // grid follows it without a second pass over the positions.
+  void follow_sort();
   // Distinct neighbouring cells (including c itself) of cell c.
   void neighbours(std::int32_t c, std::vector<std::int32_t>& out) const;
 

@@ -1,14 +1,17 @@
 #pragma once
-// The time-stepping core: structure-of-arrays particle data, a Verlet list
-// built from cell lists and carrying the shear history in its slots, the
-// SPEC §4 force kernel, velocity-Verlet as LIGGGHTS fix nve/sphere, and the
-// shear cell's boundary bodies (frozen bottom wall, rigid top wall).
+// The time-stepping core: packed particle records, a Verlet list built from
+// cell lists and carrying the shear history in its slots, the SPEC §4 force
+// kernel in vectorised blocks, velocity-Verlet as LIGGGHTS fix nve/sphere,
+// and the shear cell's boundary bodies (frozen bottom wall, rigid top wall).
+// Sources: simulation.cpp (set-up, accessors), integrate.cpp, rebuild.cpp,
+// force_pass.cpp.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "rdem/contact_law.hpp"
 #include "rdem/neighbor_list.hpp"
+#include "rdem/particle_records.hpp"
 
 namespace rdem {
 
@@ -85,7 +88,7 @@ class Simulation {
   // One velocity-Verlet step. If record_contacts, contacts() holds this step's.
   void step(bool record_contacts = false);
 
-  [[nodiscard]] std::size_t size() const { return x_.size(); }
+  [[nodiscard]] std::size_t size() const { return pos_.size(); }
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] long long steps() const { return step_; }
   [[nodiscard]] const Config& config() const { return cfg_; }
@@ -132,33 +135,40 @@ class Simulation {
   [[nodiscard]] std::size_t neighbour_count() const { return list_.pairs(); }
 
  private:
-  void initial_integrate();
+  // Kick, drift, zeroed loads with gravity; returns the largest squared
+  // displacement since the last rebuild (NaN-sticky through `sum`).
+  double initial_integrate(double& sum);
   void final_integrate();
-  void compute_forces(bool update_history, bool record);
-  bool needs_rebuild();
+  // The second half kick of a step is left pending and done in the same
+  // pass as the next step's first half kick (the two use the same loads, and
+  // the arithmetic is unchanged: v + a + a); readers see completed values.
+  [[nodiscard]] Motion motion(std::size_t slot) const;
+  void complete_kick();
+  void compute_forces(bool update_history, bool record, bool loads_ready = false);
+  void check_finite(double sum);  // throws BlowUpError naming a non-finite particle
   void permute(const std::vector<std::int32_t>& order);
-  void check_blow_up();
+  [[noreturn]] void report_blow_up();
   void refresh_derived_arrays();  // after construction, permutation, gravity change
+  void reset_loads(Load* loads) const;
   template <bool Record, bool UpdateHistory>
-  void force_rows(std::int32_t begin, std::int32_t end, double* fx, double* fy, double* fz,
-                  double* tx, double* ty, double* tz, std::vector<ContactRecord>* records,
-                  int* bad);
-  void rows(std::int32_t lo, std::int32_t hi, double* fx, double* fy, double* fz, double* tx,
-            double* ty, double* tz, bool update_history, std::vector<ContactRecord>* records,
-            int* bad);
+  void force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
+                   std::vector<ContactRecord>* records, int* bad);
+  void pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
+             std::vector<ContactRecord>* records, int* bad);
 
   Config cfg_;
-  // structure of arrays, in slot order (slots are permuted by reordering)
-  std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
-  std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;
-  std::vector<double> rad_, mass_;
+  // Records in slot order (slots are permuted by reordering).
+  std::vector<PosRad> pos_;
+  std::vector<Motion> mot_;
+  std::vector<Load> load_;
+  std::vector<double> mass_;
   // Derived per slot: integration inverses (0 for both walls, which move as
-  // prescribed), the contact inverse mass (0 for frozen: m* = the other's
-  // mass, as LIGGGHTS), and the body force in y.
-  std::vector<double> move_inv_mass_, move_inv_inertia_, contact_inv_mass_, gravity_fy_;
+  // prescribed) and the body force in y. The contact inverse mass (0 for
+  // frozen: m* = the other's mass, as LIGGGHTS) lives in Motion::cim.
+  std::vector<double> move_inv_mass_, move_inv_inertia_, gravity_fy_;
   std::vector<std::int32_t> top_slots_;
   std::vector<law::HertzCoefficients> pair_coef_;
-  std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
+  std::vector<PosRad> pos0_;  // positions at the last rebuild
   std::vector<std::uint8_t> mat_, group_, intruder_;
   std::vector<std::int32_t> input_of_slot_, slot_of_input_;
   NeighborList list_;
@@ -171,12 +181,13 @@ class Simulation {
   long long step_ = 0;
   long long rebuilds_ = 0;
   long long free_count_ = 0;
+  bool kick_pending_ = false;
   double top_vy_ = 0.0;
   double top_mass_ = 0.0;
   double top_fy_ = 0.0;  // contact force on the top wall in y, last evaluation
   std::array<double, 3> top_pos_{};
   std::vector<ContactRecord> contacts_;
-  std::vector<std::vector<double>> thread_buffers_;
+  std::vector<std::vector<Load>> thread_loads_;
   std::vector<std::vector<ContactRecord>> thread_records_;
 };
 

@@ -46,6 +46,9 @@ struct EngineAnalysis {
   double phi_at_ic = kNaN, phi_at_ic_err = kNaN;
   BetaFit beta;
   std::vector<CheckResult> checks;
+  // The first check with this criterion id (nullptr when none): the
+  // un-scoped checks (transition, beta) appear once per analysis.
+  [[nodiscard]] const CheckResult* check(const std::string& id) const;
 };
 
 struct AgreementEntry {
@@ -66,6 +69,13 @@ struct SuiteResult {
 
 // Groups runs by engine, runs every check, then the cross-engine comparison.
 SuiteResult run_checks(const std::vector<Observables>& runs, const Criteria& criteria);
+
+// Every per-engine check and fit over the runs idx (indices into runs) alone:
+// run_checks calls it with all of an engine's runs, the rigidity series
+// (rigidity.hpp) with those at one κ.
+EngineAnalysis analyse_runs(const std::vector<Observables>& runs,
+                            const std::vector<std::size_t>& idx, const Criteria& criteria,
+                            const std::string& engine);
 
 // Cross-engine comparison alone (agreement.cpp).
 void compare_engines(const std::vector<Observables>& runs, const Criteria& criteria,

@@ -1,8 +1,9 @@
 #pragma once
 // `dembench report DIR`: every observables file under DIR, the checks, the
 // cross-engine agreement, the paper's figures (matplotlib, via
-// validation/plot_report.py) and the bench tables, in one self-contained HTML
-// page plus a short Markdown summary.
+// validation/plot_report.py), how the checks' numbers move with rigidity κ
+// when the runs hold several (rigidity.hpp), and the bench tables, in one
+// self-contained HTML page plus a short Markdown summary.
 //
 // Layout of DIR (searched recursively; anything else is ignored):
 //   **/obs.json, **/*.obs.json   one run's observables (dembench extract -o)
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "dembench/validation/checks.hpp"
+#include "dembench/validation/plotting.hpp"  // plot_python(), long declared here
 
 namespace dembench::validation {
 
@@ -34,16 +36,18 @@ struct ReportOutcome {
   [[nodiscard]] bool claims_failed() const { return failed > 0; }
 };
 
+// The figures every report draws (the paper's).
 inline const std::vector<std::string>& report_figures() {
   static const std::vector<std::string> names{"fig2a", "fig2b", "fig3", "fig4", "fig5a", "fig5b"};
   return names;
 }
+// Drawn in addition, in the "Rigidity series" section, when the runs hold two
+// or more rigidities κ (rigidity.hpp).
+inline constexpr const char* kRigidityFigure = "rigidity";
 
 std::vector<std::filesystem::path> find_observables(const std::filesystem::path& dir);
 std::vector<std::filesystem::path> find_bench_results(const std::filesystem::path& dir);
 std::filesystem::path default_plot_script();
-// $DEMBENCH_PYTHON, else /usr/bin/python3 (Debian's, with python3-matplotlib), else PATH.
-std::filesystem::path plot_python();
 
 // Throws Error when the suite cannot do its job (no runs, unreadable files,
 // the plotting script failing); failed claims are only counted.

@@ -1,0 +1,154 @@
+// Velocity-Verlet as LIGGGHTS fix nve/sphere, one fused pass per half step:
+// the records are streamed once for kick, drift, displacement check and the
+// reset of the loads (the old forces are dead once the first half kick used
+// them).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "rdem/error.hpp"
+#include "rdem/simulation.hpp"
+#include "simulation_internal.hpp"
+
+namespace rdem {
+namespace {
+
+// Half kick; walls have zero inverses and keep their prescribed velocity.
+inline void kick(Motion& m, const Load& l, double dtfm, double dti) {
+  m.vx += dtfm * l.fx;
+  m.vy += dtfm * l.fy;
+  m.vz += dtfm * l.fz;
+  m.wx += dti * l.tx;
+  m.wy += dti * l.ty;
+  m.wz += dti * l.tz;
+}
+
+}  // namespace
+
+void Simulation::setup() {
+  rebuild();
+  compute_forces(false, false);
+}
+
+void Simulation::step(bool record_contacts) {
+  if (list_.offset.size() != pos_.size() + 1) setup();
+  double sum = 0.0;
+  const double worst = initial_integrate(sum);
+  check_finite(sum);
+  const bool rebuilt = worst > 0.25 * cfg_.skin * cfg_.skin;
+  if (rebuilt) rebuild();
+  // A rebuild permutes the (already reset) loads along with everything else.
+  compute_forces(true, record_contacts, true);
+  final_integrate();
+  time_ += cfg_.dt;
+  ++step_;
+}
+
+double Simulation::initial_integrate(double& sum_out) {
+  const double dt = cfg_.dt;
+  const double dtf = 0.5 * dt;
+  if (cfg_.top_mode == TopWallMode::free_y) top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
+  // The top wall's particles move with the body's velocity; with zero
+  // integration inverses, the one loop moves them and leaves the frozen
+  // ones at rest.
+  for (const std::int32_t i : top_slots_) {
+    Motion& m = mot_[static_cast<std::size_t>(i)];
+    m.vx = cfg_.top_vx;
+    m.vy = top_vy_;
+    m.vz = 0.0;
+  }
+  PosRad* __restrict pos = pos_.data();
+  Motion* __restrict mot = mot_.data();
+  Load* __restrict load = load_.data();
+  const PosRad* __restrict pos0 = pos0_.data();
+  const double* __restrict im = move_inv_mass_.data();
+  const double* __restrict ii = move_inv_inertia_.data();
+  const double* __restrict gfy = gravity_fy_.data();
+  const auto n = static_cast<std::int64_t>(pos_.size());
+  const bool pending = kick_pending_;
+  kick_pending_ = false;
+  std::array<double, 256> worsts{}, sums{};
+  detail::over_slots(cfg_.threads, n, [&](std::int64_t lo, std::int64_t hi) {
+    double worst = 0.0, sum = 0.0;
+    for (std::int64_t i = lo; i < hi; ++i) {
+      Motion& m = mot[i];
+      Load& l = load[i];
+      PosRad& p = pos[i];
+      if (pending) kick(m, l, dtf * im[i], dtf * ii[i]);  // the last step's second half
+      kick(m, l, dtf * im[i], dtf * ii[i]);
+      p.x += dt * m.vx;
+      p.y += dt * m.vy;
+      p.z += dt * m.vz;
+      l = Load{0.0, gfy[i], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      const double dx = p.x - pos0[i].x;
+      const double dy = p.y - pos0[i].y;
+      const double dz = p.z - pos0[i].z;
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      sum += d2;  // NaN-sticky, unlike max
+      worst = worst > d2 ? worst : d2;
+    }
+    const auto t = static_cast<std::size_t>(omp_get_thread_num() % 256);
+    worsts[t] = worst;
+    sums[t] = sum;
+  });
+  double worst = 0.0, sum = 0.0;
+  for (std::size_t t = 0; t < 256; ++t) {
+    worst = std::max(worst, worsts[t]);
+    sum += sums[t];
+  }
+  top_pos_[0] += dt * cfg_.top_vx;
+  top_pos_[1] += dt * top_vy_;
+  sum_out = sum;
+  return worst;
+}
+
+void Simulation::check_finite(double sum) {
+  if (std::isfinite(sum)) return;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    const PosRad& p = pos_[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
+    std::ostringstream msg;
+    msg << "rdem: the simulation blew up at step " << step_ + 1 << ": particle "
+        << input_of_slot_[i] << " has a non-finite position (" << p.x << ", " << p.y << ", "
+        << p.z << ").";
+    throw BlowUpError(msg.str(), step_ + 1, input_of_slot_[i], -1, std::nan(""));
+  }
+}
+
+Motion Simulation::motion(std::size_t i) const {
+  Motion m = mot_[i];
+  if (kick_pending_) {
+    const double dtf = 0.5 * cfg_.dt;
+    kick(m, load_[i], dtf * move_inv_mass_[i], dtf * move_inv_inertia_[i]);
+  }
+  return m;
+}
+
+void Simulation::complete_kick() {
+  if (!kick_pending_) return;
+  kick_pending_ = false;
+  const double dtf = 0.5 * cfg_.dt;
+  Motion* __restrict mot = mot_.data();
+  const Load* __restrict load = load_.data();
+  const double* __restrict im = move_inv_mass_.data();
+  const double* __restrict ii = move_inv_inertia_.data();
+  detail::over_slots(cfg_.threads, static_cast<std::int64_t>(pos_.size()),
+                     [&](std::int64_t lo, std::int64_t hi) {
+                       for (std::int64_t i = lo; i < hi; ++i) kick(mot[i], load[i], dtf * im[i], dtf * ii[i]);
+                     });
+}
+
+void Simulation::final_integrate() {
+  const double dtf = 0.5 * cfg_.dt;
+  kick_pending_ = true;  // the particles' half kick; see complete_kick()
+  double fy_top = 0.0;
+  for (const std::int32_t i : top_slots_) fy_top += load_[static_cast<std::size_t>(i)].fy;
+  top_fy_ = fy_top;
+  if (cfg_.top_mode == TopWallMode::free_y) {
+    top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
+    for (const std::int32_t i : top_slots_) mot_[static_cast<std::size_t>(i)].vy = top_vy_;
+  }
+}
+
+}  // namespace rdem

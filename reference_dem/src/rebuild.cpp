@@ -1,0 +1,103 @@
+// Neighbour-list rebuild: wrap into the primary cell, reorder the slots by
+// cell for locality, build the Verlet list, and carry every contact's shear
+// history across (keyed by input index, so it survives both the new pair
+// order and the new slot order).
+#include <cmath>
+
+#include "rdem/simulation.hpp"
+#include "simulation_internal.hpp"
+
+namespace rdem {
+namespace {
+
+// v[k] = v[order[k]] for any vector type, through a reusable buffer.
+template <class V>
+void apply_order(V& v, const std::vector<std::int32_t>& order, V& tmp) {
+  using T = typename V::value_type;
+  if (tmp.size() != v.size()) tmp.assign(v.size(), T{});
+  T* dst = tmp.data();
+  const T* src = v.data();
+  for (std::size_t k = 0; k < order.size(); ++k) dst[k] = src[static_cast<std::size_t>(order[k])];
+  v.swap(tmp);
+}
+
+template <class V>
+void apply_order(V& v, const std::vector<std::int32_t>& order) {
+  V tmp;
+  apply_order(v, order, tmp);
+}
+
+double wrap(double v, double l) {
+  v -= l * std::floor(v / l);
+  return v >= l ? v - l : v;
+}
+
+}  // namespace
+
+void Simulation::permute(const std::vector<std::int32_t>& order) {
+  apply_order(pos_, order);
+  apply_order(mot_, order);
+  apply_order(load_, order);
+  apply_order(mass_, order);
+  std::vector<std::uint8_t> tmp8;
+  apply_order(mat_, order, tmp8);
+  apply_order(group_, order, tmp8);
+  apply_order(intruder_, order, tmp8);
+  apply_order(input_of_slot_, order);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    slot_of_input_[static_cast<std::size_t>(input_of_slot_[k])] = static_cast<std::int32_t>(k);
+  refresh_derived_arrays();
+}
+
+void Simulation::rebuild() {
+  const auto n = static_cast<std::int32_t>(pos_.size());
+  const Domain dom{cfg_.lx, cfg_.lz, cfg_.periodic_x, cfg_.periodic_z};
+  // Forces use the minimum image, so wrapping moves nothing physically; it
+  // lets the periodic grid cover every particle.
+  for (PosRad& p : pos_) {
+    if (cfg_.periodic_x) p.x = wrap(p.x, cfg_.lx);
+    if (cfg_.periodic_z) p.z = wrap(p.z, cfg_.lz);
+  }
+  struct Carried {
+    std::int32_t a, b;
+    double s[3];
+  };
+  std::vector<Carried> carried;
+  if (list_.offset.size() == pos_.size() + 1) {
+    carried.reserve(list_.entries.size());
+    for (const NeighborEntry& e : list_.entries)
+      if (e.shear[0] != 0.0 || e.shear[1] != 0.0 || e.shear[2] != 0.0)
+        carried.push_back({input_of_slot_[static_cast<std::size_t>(e.i)],
+                           input_of_slot_[static_cast<std::size_t>(e.j)],
+                           {e.shear[0], e.shear[1], e.shear[2]}});
+  }
+  const double cell = 2.0 * rmax_ + cfg_.skin;
+  auto view = [&] {
+    return ParticleView{&pos_[0].x, &pos_[0].y, &pos_[0].z, &pos_[0].r, group_.data(), n, 4};
+  };
+  if (n == 0) {
+    list_.offset.assign(1, 0);
+    list_.entries.clear();
+    pos0_ = pos_;
+    ++rebuilds_;
+    return;
+  }
+  grid_.assign(view(), dom, cell);
+  if (cfg_.reorder) {
+    permute(grid_.sorted());
+    grid_.follow_sort();
+  }
+  build_neighbor_list(view(), dom, grid_, cfg_.skin, list_);
+  for (const auto& c : carried) {
+    double sign = 1.0;
+    const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
+                                      slot_of_input_[static_cast<std::size_t>(c.b)], sign);
+    // History is the row particle's displacement relative to the other.
+    if (k >= 0)
+      for (int q = 0; q < 3; ++q) list_.entries[static_cast<std::size_t>(k)].shear[q] = sign * c.s[q];
+  }
+  pos0_ = pos_;
+  ++rebuilds_;
+}
+
+}  // namespace rdem

@@ -60,9 +60,12 @@ const std::vector<rdem::ParticleInit>& base_cell() {
     rdem::CompactionSpec cs;
     cs.load = kP * kLx * kLz;
     cs.wall_mass = cs.load / kG;
-    cs.max_time = 0.4;
+    // As the cases compact (cases/SCHEMA.md): a shorter compaction left a
+    // bed with 0.4 contacts per particle where the suite's states have 1.6,
+    // and timed a force pass with almost nothing to do.
+    cs.max_time = 2.0;
     cs.ke_threshold = 1e-6 * cs.load * kD;
-    cs.min_time = 0.2;
+    cs.min_time = 0.5;
     rdem::compact(sim, cs, rdem::Hooks{});
     const auto pos = sim.positions();
     for (std::size_t i = 0; i < loose.size(); ++i) {
@@ -101,6 +104,7 @@ void report(benchmark::State& st, const rdem::Simulation& sim) {
   st.counters["particle_steps/s"] = benchmark::Counter(
       static_cast<double>(st.iterations()) * static_cast<double>(sim.size()), benchmark::Counter::kIsRate);
   st.counters["pairs/particle"] = static_cast<double>(sim.neighbour_count()) / static_cast<double>(sim.size());
+  st.counters["contacts/particle"] = static_cast<double>(sim.contact_count()) / static_cast<double>(sim.size());
 }
 
 void BM_FullStep(benchmark::State& st) {

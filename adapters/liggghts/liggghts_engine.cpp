@@ -42,7 +42,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 std::filesystem::path make_run_dir(const RunOptions& o) {
   if (!o.work_dir.empty()) {
     std::filesystem::create_directories(o.work_dir);
-    return o.work_dir;
+    return std::filesystem::absolute(o.work_dir);  // LIGGGHTS runs inside it
   }
   std::string tmpl = (std::filesystem::temp_directory_path() / "dembench-liggghts-XXXXXX").string();
   if (mkdtemp(tmpl.data()) == nullptr)

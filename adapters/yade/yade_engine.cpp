@@ -44,8 +44,10 @@ void write_text(const std::filesystem::path& p, const std::string& text) {
 
 std::filesystem::path make_run_folder(const RunOptions& o) {
   if (!o.work_dir.empty()) {
+    // Absolute: YADE runs inside this folder, so a relative path to the
+    // driver script would be resolved twice.
     std::filesystem::create_directories(o.work_dir);
-    return o.work_dir;
+    return std::filesystem::absolute(o.work_dir);
   }
   static std::atomic<int> counter{0};
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
@@ -91,8 +93,7 @@ ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& f
   const std::string log = files.log.string();
   const std::string tail = tail_lines(files.log, 25);
   if (r.timed_out)
-    throw EngineError(fmt::format("YADE did not finish within the timeout of {} s; its log is {}.",
-                                  o.timeout.count(), log),
+    throw EngineError(fmt::format("YADE did not finish within the timeout of {} s.", o.timeout.count()),
                       log, tail);
   std::error_code ec;
   if (std::filesystem::exists(files.error, ec)) {
@@ -104,8 +105,8 @@ ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& f
     throw EngineError(msg, log, trace);
   }
   if (r.signalled)
-    throw EngineError(fmt::format("YADE was killed by signal {}; its log is {}.", r.signal, log), log, tail);
-  throw EngineError(fmt::format("YADE exited with status {}; its log is {}.", r.exit_code, log), log, tail);
+    throw EngineError(fmt::format("YADE was killed by signal {}.", r.signal), log, tail);
+  throw EngineError(fmt::format("YADE exited with status {}.", r.exit_code), log, tail);
 }
 
 class YadeEngine final : public Engine {
@@ -138,8 +139,7 @@ class YadeEngine final : public Engine {
 
     std::error_code ec;
     if (!std::filesystem::exists(files.summary, ec))
-      throw EngineError(fmt::format("YADE finished but wrote no run summary {}; its log is {}.",
-                                    files.summary.string(), files.log.string()),
+      throw EngineError(fmt::format("YADE finished but wrote no run summary {}.", files.summary.string()),
                         files.log.string(), tail_lines(files.log, 25));
     const auto summary = nlohmann::json::parse(read_text(files.summary));
     RunResult result;

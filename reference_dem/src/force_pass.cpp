@@ -4,8 +4,9 @@
 // contacts' kinematics and coefficients into block-local arrays; (3) the
 // contact law runs over those arrays in a branch-free loop that the
 // compiler vectorises; (4) a scalar pass scatters forces, torques and the
-// updated history. Every contact gets the operations of the scalar law in
-// the same order, so the forces are those of contact_law.hpp to the bit.
+// updated history. Each contact goes through the functions of
+// contact_law.hpp, operation for operation; only the order in which the
+// contacts add onto a particle differs from a scalar loop's.
 #include <omp.h>
 
 #include <algorithm>

@@ -176,9 +176,12 @@ void check_density(const Criteria& cr, const std::vector<Row>& rows, EngineAnaly
       continue;
     }
     fi.line = fit_through_origin(fi.x, fi.y);
-    const double ymax = *std::max_element(fi.y.begin(), fi.y.end());
-    rl.value = fi.line.intercept / ymax;
-    rl.uncertainty = fi.line.intercept_err / ymax;
+    // Scaled by the largest |v̄_s|: intruders that rise (v̄_s < 0) must not
+    // flip the sign of the uncertainty.
+    double ymax = 0.0;
+    for (const double v : fi.y) ymax = std::max(ymax, std::abs(v));
+    rl.value = ymax > 0.0 ? fi.line.intercept / ymax : std::nan("");
+    rl.uncertainty = ymax > 0.0 ? std::abs(fi.line.intercept_err) / ymax : std::nan("");
     rl.status = verdict(std::abs(rl.value) <= fmax && fi.line.r2 >= min_r2);
     rl.detail = fmt::format("slope {:.4g} ± {:.2g}, R² {:.4f}, {} densities", fi.line.slope,
                             fi.line.slope_err, fi.line.r2, fi.rho.size());
@@ -187,9 +190,15 @@ void check_density(const Criteria& cr, const std::vector<Row>& rows, EngineAnaly
     std::vector<double> dm1;
     for (double rho : fi.rho) dm1.push_back(rho - 1.0);
     fi.traditional = fit_power_law(dm1, fi.y);
-    rt.value = fi.traditional.exponent;
-    rt.uncertainty = fi.traditional.exponent_err;
+    rt.value = fi.traditional.ok ? fi.traditional.exponent : std::nan("");
+    rt.uncertainty = fi.traditional.ok ? fi.traditional.exponent_err : std::nan("");
     rt.status = verdict(fi.traditional.ok && rt.value >= nmin - ntol && rt.value <= nmax + ntol);
+    if (!fi.traditional.ok) {
+      const auto sinking = std::count_if(fi.y.begin(), fi.y.end(), [](double v) { return v > 0.0; });
+      rt.detail = fmt::format(
+          "no power law: {} of {} densities have sinking intruders (v̄_s > 0), the fit needs 2",
+          sinking, fi.y.size());
+    }
     ea.checks.push_back(rt);
     ea.fixed.push_back(fi);
   }

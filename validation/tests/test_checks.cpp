@@ -110,3 +110,29 @@ TEST(Checks, CrossEngineAgreementFlagsTheShiftedObservable) {
   // 7 of the 9 listed observables exist in these runs (no wall stresses).
   EXPECT_EQ(r.agreement.size(), a.size() / 2 * 7);
 }
+
+// Intruders that rise (v̄_s < 0, as the steel cases of the quick campaign
+// gave): the density checks still fail, with a non-negative uncertainty and
+// no made-up exponent.
+TEST(Checks, RisingIntrudersGiveNoPowerLawAndPositiveUncertainties) {
+  auto runs = dv::testing::paper_like_campaign("synthetic", 1.0, false, 5);
+  for (auto& o : runs)
+    for (const char* k : {dv::obs::segregation_velocity, dv::obs::segregation_velocity_dimless}) {
+      auto it = o.values.find(k);
+      if (it != o.values.end()) it->second.value = -std::abs(it->second.value);
+    }
+  const auto r = dv::run_checks(runs, criteria());
+  const auto& e = r.engines[0];
+  int seen = 0;
+  for (const auto& c : e.checks) {
+    if (c.id == "density_linear" && std::isfinite(c.uncertainty)) {
+      EXPECT_GE(c.uncertainty, 0.0) << c.scope;
+    }
+    if (c.id != "traditional_exponent" || c.status == dv::CheckStatus::skipped) continue;
+    ++seen;
+    EXPECT_EQ(c.status, dv::CheckStatus::fail) << c.scope;
+    EXPECT_FALSE(std::isfinite(c.value)) << c.scope << " " << c.value;
+    EXPECT_NE(c.detail.find("no power law"), std::string::npos) << c.detail;
+  }
+  EXPECT_GT(seen, 0);
+}

@@ -102,4 +102,24 @@ TEST_F(YadeErrors, TimeoutNamesTheLog) {
   EXPECT_NE(what.find("yade.log"), std::string::npos) << what;
 }
 
+// `dembench run -o out.h5` passes a relative work folder (out.work); YADE
+// runs inside it, which once made it look for its driver script one level
+// too deep.
+TEST_F(YadeErrors, RelativeWorkFolderRuns) {
+  const fs::path old = fs::current_path();
+  fs::current_path(dir_);
+  dembench::RunOptions o;
+  o.work_dir = "relative.work";
+  const auto c = dembench::yade_test::collision_case({});
+  std::string error;
+  try {
+    dembench::make_engine("yade")->run(c, dembench::make_collision_state(c), "t.h5", o);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  fs::current_path(old);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(fs::exists(dir_ / "t.h5"));
+}
+
 }  // namespace

@@ -133,6 +133,9 @@ class Simulation {
   // anything. For benchmarks of the contact kernel.
   void evaluate_forces() { compute_forces(true, false); }
   [[nodiscard]] std::size_t neighbour_count() const { return list_.pairs(); }
+  // Pairs in the list that overlap now. For benchmarks: the force pass's
+  // work is set by this as much as by the pair count.
+  [[nodiscard]] std::size_t contact_count() const;
 
  private:
   // Kick, drift, zeroed loads with gravity; returns the largest squared

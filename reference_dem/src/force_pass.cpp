@@ -47,7 +47,7 @@ struct LawConstants {
 };
 
 // Stage 3: the contact law over m packed contacts.
-template <bool UpdateHistory>
+template <bool UpdateHistory, bool Record>
 int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
   int bad = 0;
   for (int q = 0; q < m; ++q) {
@@ -91,14 +91,16 @@ int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
     b.tjx[q] = -(cj * c0);
     b.tjy[q] = -(cj * c1);
     b.tjz[q] = -(cj * c2);
-    b.overlap[q] = overlap;
-    b.fn[q] = nf.fn;
-    b.nx[q] = n[0];
-    b.ny[q] = n[1];
-    b.nz[q] = n[2];
-    b.ftx[q] = ft[0];
-    b.fty[q] = ft[1];
-    b.ftz[q] = ft[2];
+    if constexpr (Record) {
+      b.overlap[q] = overlap;
+      b.fn[q] = nf.fn;
+      b.nx[q] = n[0];
+      b.ny[q] = n[1];
+      b.nz[q] = n[2];
+      b.ftx[q] = ft[0];
+      b.fty[q] = ft[1];
+      b.ftz[q] = ft[2];
+    }
   }
   return bad;
 }
@@ -177,7 +179,7 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
       b.shz[q] = e.shear[2];
     }
     // (3) the law
-    local_bad |= contact_law_block<UpdateHistory>(b, m, lc);
+    local_bad |= contact_law_block<UpdateHistory, Record>(b, m, lc);
     // (4) scatter
     for (int q = 0; q < m; ++q) {
       NeighborEntry& e = ent[b.entry[q]];

@@ -21,7 +21,9 @@
 namespace rdem {
 namespace {
 
-constexpr int kBlock = 64;
+// 128 pairs: measured 3 % faster than 64 and 6 % faster than 32 on the paper
+// state (best of 8 runs each); the block, about 50 KiB, stays in L2.
+constexpr int kBlock = 128;
 
 // Block-local structure of arrays; `alignas` lets the vector loop use
 // aligned loads, and being local, nothing in it aliases the particle data.

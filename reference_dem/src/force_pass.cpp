@@ -117,10 +117,7 @@ void Simulation::reset_loads(Load* loads) const {
 template <bool Record, bool UpdateHistory>
 void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
                              std::vector<ContactRecord>* records, int* bad) {
-  // A non-periodic axis gets inverse length 0: the minimum image is then a
-  // no-op, and the loop has no branch on periodicity.
-  const double lx = cfg_.lx, inv_lx = cfg_.periodic_x ? 1.0 / cfg_.lx : 0.0;
-  const double lz = cfg_.lz, inv_lz = cfg_.periodic_z ? 1.0 / cfg_.lz : 0.0;
+  const detail::Periodic box(cfg_);
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   const auto nm = static_cast<std::size_t>(nmat_);
   const PosRad* __restrict pos = pos_.data();
@@ -139,16 +136,12 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
       NeighborEntry& e = ent[k0 + q];
       const PosRad& a = pos[e.i];
       const PosRad& c = pos[e.j];
-      const double dx = minimum_image(a.x - c.x, lx, inv_lx);
-      const double dy = a.y - c.y;
-      const double dz = minimum_image(a.z - c.z, lz, inv_lz);
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = a.r + c.r;
-      const bool touching = rsq < radsum * radsum;
-      b.dx[m] = dx;
-      b.dy[m] = dy;
-      b.dz[m] = dz;
-      b.rsq[m] = rsq;
+      const detail::Separation sep = detail::separation(a, c, box);
+      const bool touching = sep.touching();
+      b.dx[m] = sep.dx;
+      b.dy[m] = sep.dy;
+      b.dz[m] = sep.dz;
+      b.rsq[m] = sep.rsq;
       b.ri[m] = a.r;
       b.rj[m] = c.r;
       b.entry[m] = k0 + q;
@@ -265,22 +258,9 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
 #pragma omp for schedule(static)
       for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
         Load s{};
-        for (int q = 0; q < nt; ++q) {
-          const Load& l = thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)];
-          s.fx += l.fx;
-          s.fy += l.fy;
-          s.fz += l.fz;
-          s.tx += l.tx;
-          s.ty += l.ty;
-          s.tz += l.tz;
-        }
-        Load& out = load_[static_cast<std::size_t>(k)];  // onto the body forces already there
-        out.fx += s.fx;
-        out.fy += s.fy;
-        out.fz += s.fz;
-        out.tx += s.tx;
-        out.ty += s.ty;
-        out.tz += s.tz;
+        for (int q = 0; q < nt; ++q)
+          accumulate(s, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
+        accumulate(load_[static_cast<std::size_t>(k)], s);  // onto the body forces already there
       }
     }
     for (int t = 0; t < nt; ++t) bad |= bads[t % 256];
@@ -291,18 +271,15 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
 }
 
 void Simulation::report_blow_up() {
-  const double inv_lx = cfg_.periodic_x ? 1.0 / cfg_.lx : 0.0;
-  const double inv_lz = cfg_.periodic_z ? 1.0 / cfg_.lz : 0.0;
+  const detail::Periodic box(cfg_);
   double worst = -1.0;
   std::int32_t wa = -1, wb = -1;
   double wov = 0.0;
   for (const NeighborEntry& e : list_.entries) {
     const PosRad& a = pos_[static_cast<std::size_t>(e.i)];
     const PosRad& c = pos_[static_cast<std::size_t>(e.j)];
-    const double dx = minimum_image(a.x - c.x, cfg_.lx, inv_lx);
-    const double dy = a.y - c.y;
-    const double dz = minimum_image(a.z - c.z, cfg_.lz, inv_lz);
-    const double ov = a.r + c.r - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const detail::Separation sep = detail::separation(a, c, box);
+    const double ov = sep.radsum - std::sqrt(sep.rsq);
     const double ratio = ov / law::effective_radius(a.r, c.r);
     if (ratio > worst) {
       worst = ratio;

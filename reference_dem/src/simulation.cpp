@@ -230,18 +230,13 @@ std::array<double, 3> Simulation::shear_history(std::size_t a, std::size_t b) co
 }
 
 std::size_t Simulation::contact_count() const {
-  const double inv_lx = cfg_.periodic_x ? 1.0 / cfg_.lx : 0.0;
-  const double inv_lz = cfg_.periodic_z ? 1.0 / cfg_.lz : 0.0;
+  const detail::Periodic box(cfg_);
   std::size_t count = 0;
-  for (const NeighborEntry& e : list_.entries) {
-    const PosRad& a = pos_[static_cast<std::size_t>(e.i)];
-    const PosRad& c = pos_[static_cast<std::size_t>(e.j)];
-    const double dx = minimum_image(a.x - c.x, cfg_.lx, inv_lx);
-    const double dy = a.y - c.y;
-    const double dz = minimum_image(a.z - c.z, cfg_.lz, inv_lz);
-    const double rs = a.r + c.r;
-    count += dx * dx + dy * dy + dz * dz < rs * rs ? 1 : 0;
-  }
+  for (const NeighborEntry& e : list_.entries)
+    count += detail::separation(pos_[static_cast<std::size_t>(e.i)], pos_[static_cast<std::size_t>(e.j)], box)
+                     .touching()
+                 ? 1
+                 : 0;
   return count;
 }
 

@@ -12,6 +12,29 @@ constexpr std::uint8_t kFree = static_cast<std::uint8_t>(Group::free);
 constexpr std::uint8_t kFrozen = static_cast<std::uint8_t>(Group::frozen);
 constexpr std::uint8_t kTop = static_cast<std::uint8_t>(Group::top_wall);
 
+// Separation of two particles under the minimum image. A non-periodic axis
+// gets inverse length 0, which makes the image a no-op without a branch.
+struct Periodic {
+  double lx, inv_lx, lz, inv_lz;
+  explicit Periodic(const Config& c)
+      : lx(c.lx), inv_lx(c.periodic_x ? 1.0 / c.lx : 0.0), lz(c.lz), inv_lz(c.periodic_z ? 1.0 / c.lz : 0.0) {}
+};
+
+struct Separation {
+  double dx, dy, dz, rsq, radsum;
+  [[nodiscard]] bool touching() const { return rsq < radsum * radsum; }
+};
+
+inline Separation separation(const PosRad& a, const PosRad& c, const Periodic& box) {
+  Separation s;
+  s.dx = minimum_image(a.x - c.x, box.lx, box.inv_lx);
+  s.dy = a.y - c.y;
+  s.dz = minimum_image(a.z - c.z, box.lz, box.inv_lz);
+  s.rsq = s.dx * s.dx + s.dy * s.dy + s.dz * s.dz;
+  s.radsum = a.r + c.r;
+  return s;
+}
+
 // f(lo, hi) over a contiguous share of [0, n) per thread.
 template <class F>
 void over_slots(int threads, std::int64_t n, F&& f) {

@@ -165,6 +165,14 @@ Measurement m(double v, double u) {
 }
 }  // namespace
 
+Criteria fast_criteria() {
+  auto c = load_criteria(std::filesystem::path(DEMBENCH_SOURCE_DIR) / "validation" / "criteria.toml");
+  c.items.at("transition_exponent_low").numbers["bootstrap"] = 200;
+  c.items.at("i_collapse").numbers["bootstrap"] = 40;
+  c.items.at("mu_saturation").numbers["bootstrap"] = 40;
+  return c;
+}
+
 std::vector<Observables> paper_like_campaign(const std::string& engine, double beta_true, bool by_gbar,
                                       std::uint64_t seed, double noise) {
   PaperLaw law;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dembench/trajectory.hpp"
+#include "dembench/validation/criteria.hpp"
 #include "dembench/validation/observables.hpp"
 
 namespace dembench::validation::testing {
@@ -52,6 +53,10 @@ std::vector<double> intruder_speeds(const SyntheticShear& s);
 // 0.52, vbar_s from Eq. 9 with beta_true, three pressures so that gamma-bar
 // and I differ. With by_gbar, vbar_s depends on gamma-bar only, so the
 // I-collapse claim must fail.
+// The project's criteria file with fewer bootstrap resamples: the tests
+// check the logic, and unoptimised (Debug) builds must stay quick.
+Criteria fast_criteria();
+
 std::vector<Observables> paper_like_campaign(const std::string& engine, double beta_true,
                                              bool by_gbar, std::uint64_t seed,
                                              double noise = 0.02);

@@ -19,16 +19,7 @@ const dv::CheckResult* find(const dv::EngineAnalysis& e, const std::string& id,
   return nullptr;
 }
 
-// The project's criteria file, with fewer bootstrap resamples: the tests
-// check the logic, and unoptimised (Debug) builds must stay quick.
-dv::Criteria criteria() {
-  auto c = dv::load_criteria(std::filesystem::path(DEMBENCH_SOURCE_DIR) / "validation" /
-                             "criteria.toml");
-  c.items.at("transition_exponent_low").numbers["bootstrap"] = 200;
-  c.items.at("i_collapse").numbers["bootstrap"] = 40;
-  c.items.at("mu_saturation").numbers["bootstrap"] = 40;
-  return c;
-}
+dv::Criteria criteria() { return dv::testing::fast_criteria(); }
 
 }  // namespace
 

@@ -13,15 +13,7 @@ namespace dv = dembench::validation;
 
 namespace {
 
-// As in test_checks.cpp: the project's criteria with fewer resamples.
-dv::Criteria criteria() {
-  auto c = dv::load_criteria(std::filesystem::path(DEMBENCH_SOURCE_DIR) / "validation" /
-                             "criteria.toml");
-  c.items.at("transition_exponent_low").numbers["bootstrap"] = 200;
-  c.items.at("i_collapse").numbers["bootstrap"] = 40;
-  c.items.at("mu_saturation").numbers["bootstrap"] = 40;
-  return c;
-}
+dv::Criteria criteria() { return dv::testing::fast_criteria(); }
 
 // Stiffness scales 290 and 29 of cellulose acetate at 78 Pa give κ near
 // these; the breakpoints and β are set far enough apart to tell apart.

@@ -22,6 +22,15 @@ struct alignas(64) Load {
   double tx, ty, tz, pad1;
 };
 
+inline void accumulate(Load& to, const Load& from) {
+  to.fx += from.fx;
+  to.fy += from.fy;
+  to.fz += from.fz;
+  to.tx += from.tx;
+  to.ty += from.ty;
+  to.tz += from.tz;
+}
+
 // The neighbour search reads PosRad as strided doubles.
 static_assert(sizeof(PosRad) == 4 * sizeof(double));
 static_assert(sizeof(Motion) == 64 && sizeof(Load) == 64);

@@ -82,22 +82,15 @@ std::string progress_of(const fs::path& log) {
 
 std::string last_error_line(const fs::path& log) {
   const std::string tail = tail_lines(log, 40);
-  std::string found;
-  std::size_t pos = 0;
-  while ((pos = tail.find("dembench:", pos)) != std::string::npos) {
-    const auto end = tail.find('\n', pos);
-    found = tail.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    pos = end == std::string::npos ? tail.size() : end;
-  }
-  // The engine's own error line (LIGGGHTS "ERROR: ...", a Python
-  // "...Error: ...") says why; the dembench line only says that it failed.
-  std::string cause;
-  std::size_t start = 0;
-  while (start < tail.size()) {
+  // The last dembench line says that the job failed; the engine's own error
+  // line (LIGGGHTS "ERROR: ...", a Python "...Error: ...") says why.
+  std::string found, cause;
+  for (std::size_t start = 0; start < tail.size();) {
     const auto end = std::min(tail.find('\n', start), tail.size());
     const std::string line = tail.substr(start, end - start);
-    if (line.rfind("dembench:", 0) != 0 &&
-        (line.rfind("ERROR", 0) == 0 || line.find("Error:") != std::string::npos))
+    if (const auto at = line.find("dembench:"); at != std::string::npos)
+      found = line.substr(at);
+    else if (line.rfind("ERROR", 0) == 0 || line.find("Error:") != std::string::npos)
       cause = line;
     start = end + 1;
   }

@@ -111,7 +111,7 @@ int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
 
 void Simulation::reset_loads(Load* loads) const {
   const std::size_t n = pos_.size();
-  for (std::size_t i = 0; i < n; ++i) loads[i] = Load{0.0, gravity_fy_[i], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) loads[i] = body_load(gravity_fy_[i]);
 }
 
 template <bool Record, bool UpdateHistory>

@@ -80,7 +80,7 @@ double Simulation::initial_integrate(double& sum_out) {
       p.x += dt * m.vx;
       p.y += dt * m.vy;
       p.z += dt * m.vz;
-      l = Load{0.0, gfy[i], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      l = body_load(gfy[i]);
       const double dx = p.x - pos0[i].x;
       const double dy = p.y - pos0[i].y;
       const double dz = p.z - pos0[i].z;

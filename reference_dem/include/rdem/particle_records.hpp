@@ -22,6 +22,9 @@ struct alignas(64) Load {
   double tx, ty, tz, pad1;
 };
 
+// A particle's load before any contact adds to it: its body force in y.
+inline Load body_load(double fy) { return Load{0.0, fy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}; }
+
 inline void accumulate(Load& to, const Load& from) {
   to.fx += from.fx;
   to.fy += from.fy;

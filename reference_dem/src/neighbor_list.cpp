@@ -181,13 +181,14 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
         NeighborEntry& en = dst[count];
         en.j = j;
         en.i = i;
-        en.shear[0] = en.shear[1] = en.shear[2] = 0.0;
         count += keep ? 1 : 0;
       }
     }
     list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);
   }
   out.resize(count);
+  list.shear.assign(count, ShearSpring{});
+  list.touching.assign(count / 64 + 1, 0);
 }
 
 std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,

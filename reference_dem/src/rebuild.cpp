@@ -2,6 +2,7 @@
 // cell for locality, build the Verlet list, and carry every contact's shear
 // history across (keyed by input index, so it survives both the new pair
 // order and the new slot order).
+#include <array>
 #include <cmath>
 
 #include "rdem/simulation.hpp"
@@ -60,16 +61,17 @@ void Simulation::rebuild() {
   }
   struct Carried {
     std::int32_t a, b;
-    double s[3];
+    std::array<double, 3> s;
   };
   std::vector<Carried> carried;
   if (list_.offset.size() == pos_.size() + 1) {
     carried.reserve(list_.entries.size());
-    for (const NeighborEntry& e : list_.entries)
-      if (e.shear[0] != 0.0 || e.shear[1] != 0.0 || e.shear[2] != 0.0)
-        carried.push_back({input_of_slot_[static_cast<std::size_t>(e.i)],
-                           input_of_slot_[static_cast<std::size_t>(e.j)],
-                           {e.shear[0], e.shear[1], e.shear[2]}});
+    for (std::size_t k = 0; k < list_.entries.size(); ++k) {
+      if (!list_.in_contact(k)) continue;
+      const NeighborEntry& e = list_.entries[k];
+      carried.push_back({input_of_slot_[static_cast<std::size_t>(e.i)],
+                         input_of_slot_[static_cast<std::size_t>(e.j)], list_.history(k)});
+    }
   }
   const double cell = 2.0 * rmax_ + cfg_.skin;
   auto view = [&] {
@@ -78,6 +80,8 @@ void Simulation::rebuild() {
   if (n == 0) {
     list_.offset.assign(1, 0);
     list_.entries.clear();
+    list_.shear.clear();
+    list_.touching.assign(1, 0);
     pos0_ = pos_;
     ++rebuilds_;
     return;
@@ -93,8 +97,7 @@ void Simulation::rebuild() {
     const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
                                       slot_of_input_[static_cast<std::size_t>(c.b)], sign);
     // History is the row particle's displacement relative to the other.
-    if (k >= 0)
-      for (int q = 0; q < 3; ++q) list_.entries[static_cast<std::size_t>(k)].shear[q] = sign * c.s[q];
+    if (k >= 0) list_.set_history(static_cast<std::size_t>(k), {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
   }
   pos0_ = pos_;
   ++rebuilds_;

@@ -225,8 +225,8 @@ std::array<double, 3> Simulation::shear_history(std::size_t a, std::size_t b) co
   double sign = 1.0;
   const std::int64_t k = list_.find(slot_of_input_.at(a), slot_of_input_.at(b), sign);
   if (k < 0) return {0.0, 0.0, 0.0};
-  const auto& e = list_.entries[static_cast<std::size_t>(k)];
-  return {sign * e.shear[0], sign * e.shear[1], sign * e.shear[2]};
+  const std::array<double, 3> s = list_.history(static_cast<std::size_t>(k));
+  return {sign * s[0], sign * s[1], sign * s[2]};
 }
 
 std::size_t Simulation::contact_count() const {

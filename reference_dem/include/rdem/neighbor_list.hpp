@@ -1,7 +1,7 @@
 #pragma once
 // Verlet list from a cell grid. Each pair is stored once, in the row of one
-// of its particles (find_entry looks in both); the slot also holds the pair's
-// shear history, so the force pass reads one sequential stream.
+// of its particles (find looks in both), with a slot for the pair's shear
+// history beside it.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,19 +20,38 @@ inline double minimum_image(double d, double l, double inv_l) {
   return d - l * __builtin_rint(d * inv_l);
 }
 
-// 32 bytes, two to a cache line. The row particle i is kept beside j so the
-// force pass can treat the list as one flat stream of pairs, in blocks that
-// cross row boundaries.
+// The row particle i is kept beside j so the force pass can treat the list
+// as one flat stream of pairs, in blocks that cross row boundaries.
 struct NeighborEntry {
   std::int32_t j = 0;
   std::int32_t i = 0;
-  double shear[3] = {0.0, 0.0, 0.0};
+};
+
+// A pair's shear displacement (the row particle's relative to the other),
+// padded to 32 bytes so the force pass moves it as one vector.
+struct alignas(32) ShearSpring {
+  double x = 0.0, y = 0.0, z = 0.0, pad = 0.0;
 };
 
 struct NeighborList {
   std::vector<std::int32_t> offset;  // N + 1
   std::vector<NeighborEntry> entries;
+  // Per entry, the shear spring. It means something only while the entry's
+  // bit in `touching` is set (the pair touched at the last force
+  // evaluation): a pair that separates just clears its bit, so the force
+  // pass never writes the slots of the pairs that are apart.
+  std::vector<ShearSpring> shear;
+  std::vector<std::uint64_t> touching;  // one bit per entry
   [[nodiscard]] std::size_t pairs() const { return entries.size(); }
+  [[nodiscard]] bool in_contact(std::size_t k) const { return (touching[k >> 6] >> (k & 63)) & 1U; }
+  [[nodiscard]] std::array<double, 3> history(std::size_t k) const {
+    if (!in_contact(k)) return {0.0, 0.0, 0.0};
+    return {shear[k].x, shear[k].y, shear[k].z};
+  }
+  void set_history(std::size_t k, const std::array<double, 3>& s) {
+    shear[k] = ShearSpring{s[0], s[1], s[2], 0.0};
+    touching[k >> 6] |= std::uint64_t{1} << (k & 63);
+  }
   // Index of pair (a, b)'s entry, or -1; sign is -1 when it is stored in
   // b's row (its history is then b's displacement relative to a).
   [[nodiscard]] std::int64_t find(std::int32_t a, std::int32_t b, double& sign) const {
@@ -85,7 +104,7 @@ class CellGrid {
 };
 
 // Rebuilds `list` from the grid: every pair closer than r_i + r_j + skin.
-// Shear history is left zero; the caller carries it over.
+// Every pair starts out of contact; the caller carries the history over.
 void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid& grid,
                          double skin, NeighborList& list);
 

@@ -1,0 +1,131 @@
+#pragma once
+// AVX2 pieces of the force pass. Every record the pass touches is four
+// doubles (PosRad, either half of Motion, HertzCoefficients, ShearSpring,
+// either half of Load), so one vector load fetches a record and a 4 x 4
+// transpose turns four pairs' records into the lanes the contact law's
+// block arrays hold; the scatter transposes back. Each lane's arithmetic is
+// the scalar code's, operation for operation (detail::separation and the
+// law's differences and sums), so the vector and scalar builds agree.
+#if defined(__AVX2__) && defined(__FMA__)
+#define RDEM_FORCE_PASS_SIMD 1
+#include <immintrin.h>
+
+#include <bit>
+#include <cstdint>
+
+#include "rdem/contact_law.hpp"
+#include "rdem/neighbor_list.hpp"
+#include "rdem/particle_records.hpp"
+#include "simulation_internal.hpp"
+
+namespace rdem::simd {
+
+inline __m256d load(const PosRad& p) { return _mm256_load_pd(&p.x); }
+inline __m256d load(const ShearSpring& s) { return _mm256_load_pd(&s.x); }
+inline __m256d load(const law::HertzCoefficients& c) { return _mm256_loadu_pd(&c.kn); }
+inline __m256d load_velocity(const Motion& m) { return _mm256_load_pd(&m.vx); }  // vx vy vz 1/m
+inline __m256d load_spin(const Motion& m) { return _mm256_load_pd(&m.wx); }
+inline void store(double* at, __m256d v) { _mm256_store_pd(at, v); }
+inline void store(ShearSpring& s, __m256d v) { _mm256_store_pd(&s.x, v); }
+
+// {a0 - b0, a1 - b1, a2 - b2, a3 + b3}: the separation and the radius sum
+// of two PosRad, or the relative velocity and the inverse-mass sum of two
+// Motion. The products are by ±1, exact, so each lane is one rounding, as
+// a plain difference or sum.
+inline __m256d difference_and_sum(__m256d a, __m256d b) {
+  return _mm256_fmadd_pd(b, _mm256_setr_pd(-1.0, -1.0, -1.0, 1.0), a);
+}
+
+// Rows r[0..3] become columns.
+inline void transpose(__m256d r[4]) {
+  const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]);
+  const __m256d t1 = _mm256_unpackhi_pd(r[0], r[1]);
+  const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]);
+  const __m256d t3 = _mm256_unpackhi_pd(r[2], r[3]);
+  r[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+  r[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+  r[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+  r[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+// Four records' first three (or four) fields into block arrays.
+inline void store_transposed(__m256d r[4], double* a, double* b, double* c, double* d = nullptr) {
+  transpose(r);
+  store(a, r[0]);
+  store(b, r[1]);
+  store(c, r[2]);
+  if (d) store(d, r[3]);
+}
+
+// Block arrays a, b, c at four contacts into {a, b, c, 0} per contact.
+inline void load_transposed(__m256d r[4], const double* a, const double* b, const double* c) {
+  r[0] = _mm256_load_pd(a);
+  r[1] = _mm256_load_pd(b);
+  r[2] = _mm256_load_pd(c);
+  r[3] = _mm256_setzero_pd();
+  transpose(r);
+}
+
+// dx dx + dy dy + dz dz, contracted as GCC contracts detail::separation's.
+inline __m256d squared_norm(__m256d dx, __m256d dy, __m256d dz) {
+  return _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx)));
+}
+
+// detail::Periodic in lanes: minimum_image() is d - l rint(d / l).
+struct BoxLanes {
+  __m256d lx, inv_lx, lz, inv_lz;
+  explicit BoxLanes(const detail::Periodic& p)
+      : lx(_mm256_set1_pd(p.lx)), inv_lx(_mm256_set1_pd(p.inv_lx)), lz(_mm256_set1_pd(p.lz)),
+        inv_lz(_mm256_set1_pd(p.inv_lz)) {}
+  [[nodiscard]] __m256d image_x(__m256d d) const { return image(d, lx, inv_lx); }
+  [[nodiscard]] __m256d image_z(__m256d d) const { return image(d, lz, inv_lz); }
+  [[nodiscard]] __m256d distance_squared(__m256d dx, __m256d dy, __m256d dz) const {
+    return squared_norm(image_x(dx), dy, image_z(dz));
+  }
+
+ private:
+  static __m256d image(__m256d d, __m256d l, __m256d inv_l) {
+    const __m256d k = _mm256_round_pd(_mm256_mul_pd(d, inv_l), _MM_FROUND_CUR_DIRECTION);
+    return _mm256_fnmadd_pd(k, l, d);
+  }
+};
+
+// Bit l set where lane l touches (Separation::touching).
+inline unsigned touching_lanes(__m256d rsq, __m256d radsum) {
+  return static_cast<unsigned>(
+      _mm256_movemask_pd(_mm256_cmp_pd(rsq, _mm256_mul_pd(radsum, radsum), _CMP_LT_OQ)));
+}
+inline unsigned valid_lanes(int left) { return left >= 4 ? 0xFU : (1U << left) - 1U; }
+
+// Writes q0 + l for every set bit l, packed, to out (four ints of room);
+// returns how many. A table of the 16 lane orders keeps it branch-free.
+inline int pack_lanes(unsigned bits, int q0, std::int32_t* out) {
+  alignas(16) static constexpr std::int32_t kOrder[16][4] = {
+      {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+      {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+      {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+  const __m128i order = _mm_load_si128(reinterpret_cast<const __m128i*>(kOrder[bits]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_add_epi32(order, _mm_set1_epi32(q0)));
+  return std::popcount(bits);
+}
+
+// v where keep, else zero (a history that did not survive a separation).
+inline __m256d keep_if(__m256d v, bool keep) {
+  return _mm256_and_pd(v, _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<std::int64_t>(keep))));
+}
+
+// Load = {fx fy fz 0, tx ty tz 0}; f and t carry a zero fourth lane, so the
+// pads stay zero.
+inline void add_force(Load& l, __m256d f, __m256d t) {
+  _mm256_store_pd(&l.fx, _mm256_add_pd(_mm256_load_pd(&l.fx), f));
+  _mm256_store_pd(&l.tx, _mm256_add_pd(_mm256_load_pd(&l.tx), t));
+}
+inline void subtract_force(Load& l, __m256d f, __m256d t) {
+  _mm256_store_pd(&l.fx, _mm256_sub_pd(_mm256_load_pd(&l.fx), f));
+  _mm256_store_pd(&l.tx, _mm256_add_pd(_mm256_load_pd(&l.tx), t));
+}
+
+}  // namespace rdem::simd
+#else
+#define RDEM_FORCE_PASS_SIMD 0
+#endif

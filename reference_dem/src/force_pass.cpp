@@ -9,7 +9,7 @@
 // particles in list order, as a scalar loop would.
 //
 // Stages 1, 2 and 4 move whole particle records as AVX2 vectors and
-// transpose them four at a time (force_pass_simd.hpp); a build without AVX2
+// transpose them four at a time (record_simd.hpp); a build without AVX2
 // and FMA runs the same stages one pair at a time.
 #include <omp.h>
 
@@ -18,7 +18,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "force_pass_simd.hpp"
+#include "record_simd.hpp"
 #include "rdem/contact_law.hpp"
 #include "rdem/error.hpp"
 #include "rdem/simulation.hpp"
@@ -61,7 +61,7 @@ struct LawConstants {
 
 // Stage 3: the contact law over m packed contacts.
 template <bool UpdateHistory, bool Record>
-int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
+[[gnu::always_inline]] inline int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
   int bad = 0;
   for (int q = 0; q < m; ++q) {
     const double r = std::sqrt(b.rsq[q]);
@@ -134,37 +134,55 @@ struct PassData {
 
 bool was_touching(const ContactBlock& b, int q) { return (b.was[q >> 6] >> (q & 63)) & 1U; }
 
-#if RDEM_FORCE_PASS_SIMD
+#if RDEM_RECORD_SIMD
 using namespace simd;
 
 // Stage 1: the positions in the block of the nb pairs from k0 that touch,
 // packed into b.at; their bits into b.now. Returns their count.
-int filter(const PassData& d, std::int64_t k0, int nb, ContactBlock& b) {
+template <bool Tail>
+[[gnu::always_inline]] inline unsigned filter_group(const PassData& d, const BoxLanes& box, std::int64_t k0, int q0, int nb) {
+  __m256d r[4];
+  for (int l = 0; l < 4; ++l) {
+    const NeighborEntry& e = d.ent[k0 + (Tail ? std::min(q0 + l, nb - 1) : q0 + l)];
+    r[l] = difference_and_sum(load(d.pos[e.i]), load(d.pos[e.j]));
+  }
+  transpose(r);  // dx, dy, dz, r_i + r_j
+  const unsigned bits = touching_lanes(box.distance_squared(r[0], r[1], r[2]), r[3]);
+  return Tail ? bits & valid_lanes(nb - q0) : bits;
+}
+
+[[gnu::always_inline]] inline int filter(const PassData& d, std::int64_t k0, int nb, ContactBlock& b) {
   const BoxLanes box(d.box);
   int m = 0;
-  for (int q0 = 0; q0 < nb; q0 += 4) {
-    __m256d r[4];
-    for (int l = 0; l < 4; ++l) {
-      const NeighborEntry& e = d.ent[k0 + std::min(q0 + l, nb - 1)];
-      r[l] = difference_and_sum(load(d.pos[e.i]), load(d.pos[e.j]));
+  for (int w = 0; w * 64 < nb; ++w) {
+    // The word stays in a register: or-ing into memory chained every group
+    // to the last one's store.
+    std::uint64_t word = 0;
+    const int full = std::min(nb, 64 * (w + 1)) & ~3;
+    int q0 = 64 * w;
+    for (; q0 < full; q0 += 4) {
+      const unsigned bits = filter_group<false>(d, box, k0, q0, nb);
+      word |= std::uint64_t{bits} << (q0 & 63);
+      m += pack_lanes(bits, q0, &b.at[m]);
     }
-    transpose(r);  // dx, dy, dz, r_i + r_j
-    const __m256d rsq = box.distance_squared(r[0], r[1], r[2]);
-    const unsigned bits = touching_lanes(rsq, r[3]) & valid_lanes(nb - q0);
-    b.now[q0 >> 6] |= std::uint64_t{bits} << (q0 & 63);
-    m += pack_lanes(bits, q0, &b.at[m]);
+    if (q0 < std::min(nb, 64 * (w + 1))) {
+      const unsigned bits = filter_group<true>(d, box, k0, q0, nb);
+      word |= std::uint64_t{bits} << (q0 & 63);
+      m += pack_lanes(bits, q0, &b.at[m]);
+    }
+    b.now[w] = word;
   }
   return m;
 }
 
 // Stage 2, four contacts at a time; the last group repeats its last contact.
-void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
+[[gnu::always_inline]] inline void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
   const BoxLanes box(d.box);
   for (int q0 = 0; q0 < m; q0 += 4) {
     __m256d pi[4], pj[4], vr[4], wi[4], wj[4], cf[4], sh[4];
     double mu[4];
     for (int l = 0; l < 4; ++l) {
-      const int at = b.at[std::min(q0 + l, m - 1)];
+      const int at = b.at[q0 + l];
       const NeighborEntry& e = d.ent[k0 + at];
       const Motion& mi = d.mot[e.i];
       const Motion& mj = d.mot[e.j];
@@ -200,7 +218,7 @@ void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
 
 // Stage 4: forces, torques and history back, contact by contact in order.
 template <bool UpdateHistory>
-void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
   for (int q0 = 0; q0 < m; q0 += 4) {
     __m256d f[4], ti[4], tj[4], sh[4];
     load_transposed(f, &b.fx[q0], &b.fy[q0], &b.fz[q0]);
@@ -220,8 +238,9 @@ void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
 
 #else
 
-int filter(const PassData& d, std::int64_t k0, int nb, ContactBlock& b) {
+[[gnu::always_inline]] inline int filter(const PassData& d, std::int64_t k0, int nb, ContactBlock& b) {
   int m = 0;
+  for (std::uint64_t& w : b.now) w = 0;
   for (int q = 0; q < nb; ++q) {
     const NeighborEntry& e = d.ent[k0 + q];
     const bool touching = detail::separation(d.pos[e.i], d.pos[e.j], d.box).touching();
@@ -232,8 +251,8 @@ int filter(const PassData& d, std::int64_t k0, int nb, ContactBlock& b) {
   return m;
 }
 
-void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
-  for (int q = 0; q < m; ++q) {
+[[gnu::always_inline]] inline void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
+  for (int q = 0; q < ((m + 3) & ~3); ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
     const detail::Separation sep = detail::separation(d.pos[e.i], d.pos[e.j], d.box);
@@ -270,7 +289,7 @@ void gather(const PassData& d, std::int64_t k0, int m, ContactBlock& b) {
 }
 
 template <bool UpdateHistory>
-void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
   for (int q = 0; q < m; ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
@@ -294,39 +313,26 @@ void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
 
 #endif
 
-}  // namespace
-
-void Simulation::reset_loads(Load* loads) const {
-  const std::size_t n = pos_.size();
-  for (std::size_t i = 0; i < n; ++i) loads[i] = body_load(gravity_fy_[i]);
-}
-
 // [begin, end) starts on a multiple of 64, so each block owns whole words
-// of the touching bits and threads never share one.
+// of the touching bits and threads never share one. Returns the blow-up flag.
 template <bool Record, bool UpdateHistory>
-void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
-                             std::vector<ContactRecord>* records, int* bad) {
-  const PassData d{pos_.data(),        mot_.data(),          mat_.data(),
-                   pair_coef_.data(),  pair_mu_.data(),      static_cast<std::size_t>(nmat_),
-                   list_.entries.data(), list_.shear.data(), loads,
-                   detail::Periodic(cfg_)};
-  std::uint64_t* touching = list_.touching.data();
-  const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
+[[gnu::always_inline]] inline int pass_blocks(const PassData& d, std::uint64_t* touching,
+                                              const LawConstants& lc, std::int64_t begin,
+                                              std::int64_t end, const std::int32_t* input_of_slot,
+                                              std::vector<ContactRecord>* records) {
   ContactBlock b;
-  int local_bad = 0;
+  int bad = 0;
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
-    for (int w = 0; w < words; ++w) {
-      b.was[w] = touching[(k0 >> 6) + w];
-      b.now[w] = 0;
-    }
+    for (int w = 0; w < words; ++w) b.was[w] = touching[(k0 >> 6) + w];
     const int m = filter(d, k0, nb, b);
     if (m > 0) {
+      // Stages 2 and 3 run over whole groups of four: the last contact fills
+      // the rest of its group, so those lanes are finite and flag nothing new.
+      for (int l = m; l < ((m + 3) & ~3); ++l) b.at[l] = b.at[m - 1];
       gather(d, k0, m, b);
-      // The law runs over whole groups of four; the padding lanes repeat a
-      // real contact, so they are finite and flag nothing new.
-      local_bad |= contact_law_block<UpdateHistory, Record>(b, (m + 3) & ~3, lc);
+      bad |= contact_law_block<UpdateHistory, Record>(b, (m + 3) & ~3, lc);
       scatter<UpdateHistory>(d, k0, m, b);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
@@ -334,8 +340,8 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
       for (int q = 0; q < m; ++q) {
         const NeighborEntry& e = d.ent[k0 + b.at[q]];
         ContactRecord rec;
-        rec.i = input_of_slot_[static_cast<std::size_t>(e.i)];
-        rec.j = input_of_slot_[static_cast<std::size_t>(e.j)];
+        rec.i = input_of_slot[static_cast<std::size_t>(e.i)];
+        rec.j = input_of_slot[static_cast<std::size_t>(e.j)];
         rec.overlap = b.overlap[q];
         rec.fn = {b.fn[q] * b.nx[q], b.fn[q] * b.ny[q], b.fn[q] * b.nz[q]};
         rec.ft = {b.ftx[q], b.fty[q], b.ftz[q]};
@@ -343,7 +349,72 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
       }
     }
   }
-  *bad |= local_bad;
+  return bad;
+}
+
+// The same pass compiled twice. Where the CPU has AVX-512 the law runs eight
+// lanes wide and every stage has 32 vector registers: 18 % less time per
+// step on the paper state (Zen 5, best of 4 runs each). Both copies come
+// from the same source with the same operations in each lane; the choice is
+// made at run time, so the build still runs on any AVX2 machine.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+template <bool Record, bool UpdateHistory>
+__attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
+    const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
+    std::int64_t end, const std::int32_t* input_of_slot, std::vector<ContactRecord>* records) {
+  return pass_blocks<Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+}
+
+bool cpu_has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+                          __builtin_cpu_supports("avx512cd");
+  return has;
+}
+#define RDEM_WIDE_PASS 1
+#else
+#define RDEM_WIDE_PASS 0
+#endif
+
+template <bool Record, bool UpdateHistory>
+int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
+                       std::int64_t begin, std::int64_t end, const std::int32_t* input_of_slot,
+                       std::vector<ContactRecord>* records) {
+  return pass_blocks<Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+}
+
+}  // namespace
+
+void Simulation::reset_loads(Load* loads) const {
+  const std::size_t n = pos_.size();
+  for (std::size_t i = 0; i < n; ++i) reset_load(loads[i], mot_[i].body_fy);
+}
+
+bool Simulation::wide_vectors_available() {
+#if RDEM_WIDE_PASS
+  return cpu_has_avx512();
+#else
+  return false;
+#endif
+}
+
+template <bool Record, bool UpdateHistory>
+void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
+                             std::vector<ContactRecord>* records, int* bad) {
+  const PassData d{pos_.data(),        mot_.data(),          mat_.data(),
+                   pair_coef_.data(),  pair_mu_.data(),      static_cast<std::size_t>(nmat_),
+                   list_.entries.data(), list_.shear.data(), loads,
+                   detail::Periodic(cfg_)};
+  const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
+  std::uint64_t* touching = list_.touching.data();
+  const std::int32_t* input = input_of_slot_.data();
+#if RDEM_WIDE_PASS
+  if (cfg_.wide_vectors && cpu_has_avx512()) {
+    *bad |= pass_blocks_wide<Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+    return;
+  }
+#endif
+  *bad |= pass_blocks_narrow<Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,

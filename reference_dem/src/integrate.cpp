@@ -1,7 +1,7 @@
 // Velocity-Verlet as LIGGGHTS fix nve/sphere, one fused pass per half step:
-// the records are streamed once for kick, drift, displacement check and the
-// reset of the loads (the old forces are dead once the first half kick used
-// them).
+// the three records are streamed once for kick, drift, the speed that bounds
+// the displacement, and the reset of the loads (the old forces are dead once
+// the first half kick used them).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,13 +9,15 @@
 
 #include "rdem/error.hpp"
 #include "rdem/simulation.hpp"
+#include "record_simd.hpp"
 #include "simulation_internal.hpp"
 
 namespace rdem {
 namespace {
 
 // Half kick; walls have zero inverses and keep their prescribed velocity.
-inline void kick(Motion& m, const Load& l, double dtfm, double dti) {
+inline void kick(Motion& m, const Load& l, double dtf) {
+  const double dtfm = dtf * l.inv_mass, dti = dtf * l.inv_inertia;
   m.vx += dtfm * l.fx;
   m.vy += dtfm * l.fy;
   m.vz += dtfm * l.fz;
@@ -34,9 +36,11 @@ void Simulation::setup() {
 void Simulation::step(bool record_contacts) {
   if (list_.offset.size() != pos_.size() + 1) setup();
   double sum = 0.0;
-  const double worst = initial_integrate(sum);
+  drift_bound_ += cfg_.dt * std::sqrt(initial_integrate(sum));
   check_finite(sum);
-  const bool rebuilt = worst > 0.25 * cfg_.skin * cfg_.skin;
+  // Each particle has moved at most drift_bound_ since the last rebuild, as
+  // LIGGGHTS's skin/2 test requires, without keeping the old positions.
+  const bool rebuilt = drift_bound_ > 0.5 * cfg_.skin;
   if (rebuilt) rebuild();
   // A rebuild permutes the (already reset) loads along with everything else.
   compute_forces(true, record_contacts, true);
@@ -61,32 +65,29 @@ double Simulation::initial_integrate(double& sum_out) {
   PosRad* __restrict pos = pos_.data();
   Motion* __restrict mot = mot_.data();
   Load* __restrict load = load_.data();
-  const PosRad* __restrict pos0 = pos0_.data();
-  const double* __restrict im = move_inv_mass_.data();
-  const double* __restrict ii = move_inv_inertia_.data();
-  const double* __restrict gfy = gravity_fy_.data();
   const auto n = static_cast<std::int64_t>(pos_.size());
   const bool pending = kick_pending_;
   kick_pending_ = false;
   std::array<double, 256> worsts{}, sums{};
   detail::over_slots(cfg_.threads, n, [&](std::int64_t lo, std::int64_t hi) {
     double worst = 0.0, sum = 0.0;
-    for (std::int64_t i = lo; i < hi; ++i) {
+    std::int64_t i = lo;
+#if RDEM_RECORD_SIMD
+    simd::integrate_fours(pos, mot, load, i, hi, dt, pending, worst, sum);
+#endif
+    for (; i < hi; ++i) {
       Motion& m = mot[i];
       Load& l = load[i];
       PosRad& p = pos[i];
-      if (pending) kick(m, l, dtf * im[i], dtf * ii[i]);  // the last step's second half
-      kick(m, l, dtf * im[i], dtf * ii[i]);
+      if (pending) kick(m, l, dtf);  // the last step's second half
+      kick(m, l, dtf);
       p.x += dt * m.vx;
       p.y += dt * m.vy;
       p.z += dt * m.vz;
-      l = body_load(gfy[i]);
-      const double dx = p.x - pos0[i].x;
-      const double dy = p.y - pos0[i].y;
-      const double dz = p.z - pos0[i].z;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      sum += d2;  // NaN-sticky, unlike max
-      worst = worst > d2 ? worst : d2;
+      reset_load(l, m.body_fy);
+      const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
+      sum += v2;  // NaN-sticky, unlike max
+      worst = worst > v2 ? worst : v2;
     }
     const auto t = static_cast<std::size_t>(omp_get_thread_num() % 256);
     worsts[t] = worst;
@@ -120,7 +121,7 @@ Motion Simulation::motion(std::size_t i) const {
   Motion m = mot_[i];
   if (kick_pending_) {
     const double dtf = 0.5 * cfg_.dt;
-    kick(m, load_[i], dtf * move_inv_mass_[i], dtf * move_inv_inertia_[i]);
+    kick(m, load_[i], dtf);
   }
   return m;
 }
@@ -131,11 +132,9 @@ void Simulation::complete_kick() {
   const double dtf = 0.5 * cfg_.dt;
   Motion* __restrict mot = mot_.data();
   const Load* __restrict load = load_.data();
-  const double* __restrict im = move_inv_mass_.data();
-  const double* __restrict ii = move_inv_inertia_.data();
   detail::over_slots(cfg_.threads, static_cast<std::int64_t>(pos_.size()),
                      [&](std::int64_t lo, std::int64_t hi) {
-                       for (std::int64_t i = lo; i < hi; ++i) kick(mot[i], load[i], dtf * im[i], dtf * ii[i]);
+                       for (std::int64_t i = lo; i < hi; ++i) kick(mot[i], load[i], dtf);
                      });
 }
 

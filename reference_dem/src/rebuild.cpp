@@ -82,7 +82,7 @@ void Simulation::rebuild() {
     list_.entries.clear();
     list_.shear.clear();
     list_.touching.assign(1, 0);
-    pos0_ = pos_;
+    drift_bound_ = 0.0;
     ++rebuilds_;
     return;
   }
@@ -99,7 +99,7 @@ void Simulation::rebuild() {
     // History is the row particle's displacement relative to the other.
     if (k >= 0) list_.set_history(static_cast<std::size_t>(k), {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
   }
-  pos0_ = pos_;
+  drift_bound_ = 0.0;
   ++rebuilds_;
 }
 

@@ -98,20 +98,17 @@ void Simulation::set_gravity(GravityMode mode) {
 
 void Simulation::refresh_derived_arrays() {
   const auto n = pos_.size();
-  move_inv_mass_.assign(n, 0.0);
-  move_inv_inertia_.assign(n, 0.0);
-  gravity_fy_.assign(n, 0.0);
   top_slots_.clear();
   const bool all = cfg_.gravity == GravityMode::all;
   const bool any = cfg_.gravity != GravityMode::none;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t g = group_[i];
+    const bool free = g == kFree;
     mot_[i].cim = g != kFrozen ? 1.0 / mass_[i] : 0.0;
+    mot_[i].body_fy = free && any && (all || intruder_[i]) ? -mass_[i] * cfg_.g : 0.0;
+    load_[i].inv_mass = free ? 1.0 / mass_[i] : 0.0;
+    load_[i].inv_inertia = free ? 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r) : 0.0;
     if (g == kTop) top_slots_.push_back(static_cast<std::int32_t>(i));
-    if (g != kFree) continue;
-    move_inv_mass_[i] = 1.0 / mass_[i];
-    move_inv_inertia_[i] = 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r);
-    if (any && (all || intruder_[i])) gravity_fy_[i] = -mass_[i] * cfg_.g;
   }
 }
 

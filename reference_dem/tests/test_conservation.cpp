@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "test_support.hpp"
 
@@ -119,6 +120,20 @@ TEST(Conservation, SerialRunsAreBitIdentical) {
     return std::make_pair(sim.positions(), sim.angular_velocities());
   };
   EXPECT_EQ(run(), run());
+}
+
+// The AVX-512 copy of the force pass must not change a single bit.
+TEST(Conservation, WideVectorsGiveTheSameNumbers) {
+  if (!Simulation::wide_vectors_available()) GTEST_SKIP() << "this CPU or build has no AVX-512 pass";
+  auto run = [](bool wide) {
+    Config c = periodic_config(0.7, 0.5);
+    c.wide_vectors = wide;
+    Simulation sim(c, dense_block(true, 7));
+    sim.setup();
+    for (int k = 0; k < 2000; ++k) sim.step(k % 100 == 0);
+    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
+  };
+  EXPECT_EQ(run(true), run(false));
 }
 
 }  // namespace

@@ -10,20 +10,31 @@ struct alignas(32) PosRad {
   double x, y, z, r;
 };
 
-// Kinematics plus the contact inverse mass (0 for frozen bodies), one line.
+// Kinematics, the contact inverse mass (0 for frozen bodies) and the body
+// force in y, one line.
 struct alignas(64) Motion {
   double vx, vy, vz, cim;
-  double wx, wy, wz, pad;
+  double wx, wy, wz, body_fy;
 };
 
-// Force and torque accumulators, one line; the pads stay zero.
+// Force and torque accumulators, one line. The fourth lanes hold the
+// integration's inverse mass and inertia (0 for both walls, which move as
+// prescribed): the integration then streams three records and nothing else,
+// and the force pass leaves them alone, since what it adds has a zero there.
 struct alignas(64) Load {
-  double fx, fy, fz, pad0;
-  double tx, ty, tz, pad1;
+  double fx, fy, fz, inv_mass;
+  double tx, ty, tz, inv_inertia;
 };
 
 // A particle's load before any contact adds to it: its body force in y.
-inline Load body_load(double fy) { return Load{0.0, fy, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}; }
+inline void reset_load(Load& l, double body_fy) {
+  l.fx = 0.0;
+  l.fy = body_fy;
+  l.fz = 0.0;
+  l.tx = 0.0;
+  l.ty = 0.0;
+  l.tz = 0.0;
+}
 
 inline void accumulate(Load& to, const Load& from) {
   to.fx += from.fx;

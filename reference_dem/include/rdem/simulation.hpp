@@ -63,6 +63,9 @@ struct Config {
   double blowup_overlap_fraction = 0.3;
   int threads = 1;
   bool reorder = true;  // sort particles by cell at each rebuild (locality)
+  // Run the force pass eight lanes wide where the CPU has AVX-512; the
+  // results are the same either way (a unit test holds them to it).
+  bool wide_vectors = true;
 };
 
 // One contact as written to output (indices are input order).
@@ -136,10 +139,12 @@ class Simulation {
   // Pairs in the list that overlap now. For benchmarks: the force pass's
   // work is set by this as much as by the pair count.
   [[nodiscard]] std::size_t contact_count() const;
+  // Whether this build and CPU can run the force pass eight lanes wide.
+  [[nodiscard]] static bool wide_vectors_available();
 
  private:
   // Kick, drift, zeroed loads with gravity; returns the largest squared
-  // displacement since the last rebuild (NaN-sticky through `sum`).
+  // speed (NaN-sticky through `sum`).
   double initial_integrate(double& sum);
   void final_integrate();
   // The second half kick of a step is left pending and done in the same
@@ -165,13 +170,14 @@ class Simulation {
   std::vector<Motion> mot_;
   std::vector<Load> load_;
   std::vector<double> mass_;
-  // Derived per slot: integration inverses (0 for both walls, which move as
-  // prescribed) and the body force in y. The contact inverse mass (0 for
-  // frozen: m* = the other's mass, as LIGGGHTS) lives in Motion::cim.
-  std::vector<double> move_inv_mass_, move_inv_inertia_, gravity_fy_;
+  // Derived per slot, in the records (refresh_derived_arrays): the
+  // integration inverses in Load, the body force and the contact inverse
+  // mass in Motion (0 for frozen: m* = the other's mass, as LIGGGHTS).
   std::vector<std::int32_t> top_slots_;
   std::vector<law::HertzCoefficients> pair_coef_;
-  std::vector<PosRad> pos0_;  // positions at the last rebuild
+  // Sum over the steps since the last rebuild of dt max|v|: no particle has
+  // moved farther, so no pair has closed by more than twice this.
+  double drift_bound_ = 0.0;
   std::vector<std::uint8_t> mat_, group_, intruder_;
   std::vector<std::int32_t> input_of_slot_, slot_of_input_;
   NeighborList list_;

@@ -1,13 +1,14 @@
 #pragma once
-// AVX2 pieces of the force pass. Every record the pass touches is four
-// doubles (PosRad, either half of Motion, HertzCoefficients, ShearSpring,
-// either half of Load), so one vector load fetches a record and a 4 x 4
-// transpose turns four pairs' records into the lanes the contact law's
+// AVX2 pieces of the force pass and the integration. Every record they
+// touch is four doubles (PosRad, either half of Motion or Load,
+// HertzCoefficients, ShearSpring), so one vector load fetches a record and
+// a 4 x 4 transpose turns four records into the lanes the contact law's
 // block arrays hold; the scatter transposes back. Each lane's arithmetic is
-// the scalar code's, operation for operation (detail::separation and the
-// law's differences and sums), so the vector and scalar builds agree.
+// the scalar code's, operation for operation (detail::separation, the law's
+// differences and sums, the kick and drift), so vector and scalar builds
+// agree.
 #if defined(__AVX2__) && defined(__FMA__)
-#define RDEM_FORCE_PASS_SIMD 1
+#define RDEM_RECORD_SIMD 1
 #include <immintrin.h>
 
 #include <bit>
@@ -25,6 +26,11 @@ inline __m256d load(const ShearSpring& s) { return _mm256_load_pd(&s.x); }
 inline __m256d load(const law::HertzCoefficients& c) { return _mm256_loadu_pd(&c.kn); }
 inline __m256d load_velocity(const Motion& m) { return _mm256_load_pd(&m.vx); }  // vx vy vz 1/m
 inline __m256d load_spin(const Motion& m) { return _mm256_load_pd(&m.wx); }
+inline __m256d load_force(const Load& l) { return _mm256_load_pd(&l.fx); }  // fx fy fz 0
+inline __m256d load_torque(const Load& l) { return _mm256_load_pd(&l.tx); }
+inline void store(PosRad& p, __m256d v) { _mm256_store_pd(&p.x, v); }
+inline void store_velocity(Motion& m, __m256d v) { _mm256_store_pd(&m.vx, v); }
+inline void store_spin(Motion& m, __m256d v) { _mm256_store_pd(&m.wx, v); }
 inline void store(double* at, __m256d v) { _mm256_store_pd(at, v); }
 inline void store(ShearSpring& s, __m256d v) { _mm256_store_pd(&s.x, v); }
 
@@ -125,7 +131,55 @@ inline void subtract_force(Load& l, __m256d f, __m256d t) {
   _mm256_store_pd(&l.tx, _mm256_add_pd(_mm256_load_pd(&l.tx), t));
 }
 
+// initial_integrate's loop over whole groups of four from i, as the scalar
+// loop: each record is one vector, and the fourth lanes ride along
+// unchanged (the kick and drift add zero there). Advances i past them.
+inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load* __restrict loads,
+                            std::int64_t& i, std::int64_t end, double dt, bool pending,
+                            double& worst, double& sum) {
+  const double dtf = 0.5 * dt;
+  const __m256d drift = _mm256_setr_pd(dt, dt, dt, 0.0);
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d worst4 = _mm256_setzero_pd(), sum4 = _mm256_setzero_pd();
+  for (; i + 4 <= end; i += 4) {
+    __m256d v[4];
+    for (int q = 0; q < 4; ++q) {
+      Motion& m = mot[i + q];
+      Load& l = loads[i + q];
+      const __m256d f = load_force(l), t = load_torque(l);  // fourth lanes: 1/m, 1/I
+      const __m256d a = _mm256_set1_pd(dtf * l.inv_mass), b = _mm256_set1_pd(dtf * l.inv_inertia);
+      const __m256d f3 = _mm256_blend_pd(f, zero, 0b1000), t3 = _mm256_blend_pd(t, zero, 0b1000);
+      __m256d vel = load_velocity(m), spin = load_spin(m);
+      if (pending) {
+        vel = _mm256_fmadd_pd(a, f3, vel);
+        spin = _mm256_fmadd_pd(b, t3, spin);
+      }
+      vel = _mm256_fmadd_pd(a, f3, vel);
+      spin = _mm256_fmadd_pd(b, t3, spin);
+      store(pos[i + q], _mm256_fmadd_pd(drift, vel, load(pos[i + q])));
+      store_velocity(m, vel);
+      store_spin(m, spin);
+      // {0, body_fy, 0, 1/m} and {0, 0, 0, 1/I}: reset_load()
+      const __m256d body = _mm256_permute4x64_pd(spin, 0xFF);
+      _mm256_store_pd(&l.fx, _mm256_blend_pd(_mm256_blend_pd(zero, f, 0b1000), body, 0b0010));
+      _mm256_store_pd(&l.tx, _mm256_blend_pd(zero, t, 0b1000));
+      v[q] = vel;
+    }
+    transpose(v);
+    const __m256d v2 = squared_norm(v[0], v[1], v[2]);
+    sum4 = _mm256_add_pd(sum4, v2);
+    worst4 = _mm256_max_pd(worst4, v2);
+  }
+  alignas(32) double w4[4], s4[4];
+  _mm256_store_pd(w4, worst4);
+  _mm256_store_pd(s4, sum4);
+  for (int q = 0; q < 4; ++q) {
+    worst = worst > w4[q] ? worst : w4[q];
+    sum += s4[q];
+  }
+}
+
 }  // namespace rdem::simd
 #else
-#define RDEM_FORCE_PASS_SIMD 0
+#define RDEM_RECORD_SIMD 0
 #endif

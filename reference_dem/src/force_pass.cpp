@@ -356,8 +356,9 @@ template <bool Record, bool UpdateHistory>
 // lanes wide and every stage has 32 vector registers: 18 % less time per
 // step on the paper state (Zen 5, best of 4 runs each). Both copies come
 // from the same source with the same operations in each lane; the choice is
-// made at run time, so the build still runs on any AVX2 machine.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// made at run time, so the build still runs on any AVX2 machine. A build
+// without FMA would contract differently in the two copies, so it has one.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
 template <bool Record, bool UpdateHistory>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,

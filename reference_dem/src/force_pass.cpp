@@ -27,10 +27,11 @@
 namespace rdem {
 namespace {
 
-// 128 pairs: measured 3 % faster than 64 and 6 % faster than 32 on the paper
-// state (best of 8 runs each); the block, about 50 KiB, stays in L2. A
-// multiple of 64, so that a block owns whole words of the touching bits.
-constexpr int kBlock = 128;
+// 256 pairs: on the paper state 8 % faster than 128 and 4 % faster than
+// 512 (best of 4 alternating runs each); the block, about 100 KiB, stays in
+// L2. A multiple of 64, so that a block owns whole words of the touching
+// bits.
+constexpr int kBlock = 256;
 static_assert(kBlock % 64 == 0);
 
 // Block-local structure of arrays; `alignas` lets the vector loop use

@@ -77,8 +77,10 @@ const std::vector<rdem::ParticleInit>& base_cell() {
   return cell;
 }
 
-// k x k tiles of the base cell, sheared for a few hundred steps.
-rdem::Simulation& sheared(int k) {
+// k x k tiles of the base cell, sheared for a few hundred steps. Each
+// benchmark steps its own copy: sharing one let the state a benchmark timed
+// depend on how many iterations the ones before it ran.
+const rdem::Simulation& sheared(int k) {
   static std::map<int, std::unique_ptr<rdem::Simulation>> cache;
   auto& slot = cache[k];
   if (!slot) {
@@ -108,7 +110,7 @@ void report(benchmark::State& st, const rdem::Simulation& sim) {
 }
 
 void BM_FullStep(benchmark::State& st) {
-  auto& sim = sheared(static_cast<int>(st.range(0)));
+  rdem::Simulation sim = sheared(static_cast<int>(st.range(0)));
   const long long r0 = sim.rebuilds();
   for (auto _ : st) sim.step();
   report(st, sim);
@@ -117,19 +119,22 @@ void BM_FullStep(benchmark::State& st) {
 }
 
 void BM_ContactKernel(benchmark::State& st) {
-  auto& sim = sheared(static_cast<int>(st.range(0)));
+  rdem::Simulation sim = sheared(static_cast<int>(st.range(0)));
   for (auto _ : st) sim.evaluate_forces();
   report(st, sim);
 }
 
 void BM_NeighbourRebuild(benchmark::State& st) {
-  auto& sim = sheared(static_cast<int>(st.range(0)));
+  rdem::Simulation sim = sheared(static_cast<int>(st.range(0)));
   for (auto _ : st) sim.rebuild();
   report(st, sim);
 }
 
 // Tiles 1, 3, 9: about 1.2e3, 1.1e4 and 1.0e5 particles.
-BENCHMARK(BM_FullStep)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
+// A fixed 1000 steps: left to Google Benchmark, small N ran tens of
+// thousands and timed a bed sheared into dilation (0.3 contacts per
+// particle instead of 1.5).
+BENCHMARK(BM_FullStep)->Arg(1)->Arg(3)->Arg(9)->Iterations(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContactKernel)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighbourRebuild)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
 

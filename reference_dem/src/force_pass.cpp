@@ -141,7 +141,8 @@ using namespace simd;
 // Stage 1: the positions in the block of the nb pairs from k0 that touch,
 // packed into b.at; their bits into b.now. Returns their count.
 template <bool Tail>
-[[gnu::always_inline]] inline unsigned filter_group(const PassData& d, const BoxLanes& box, std::int64_t k0, int q0, int nb) {
+[[gnu::always_inline]] inline unsigned filter_group(const PassData& d, const BoxLanes& box,
+                                                   std::int64_t k0, int q0, int nb) {
   __m256d r[4];
   for (int l = 0; l < 4; ++l) {
     const NeighborEntry& e = d.ent[k0 + (Tail ? std::min(q0 + l, nb - 1) : q0 + l)];
@@ -219,7 +220,8 @@ template <bool Tail>
 
 // Stage 4: forces, torques and history back, contact by contact in order.
 template <bool UpdateHistory>
-[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m,
+                                           const ContactBlock& b) {
   for (int q0 = 0; q0 < m; q0 += 4) {
     __m256d f[4], ti[4], tj[4], sh[4];
     load_transposed(f, &b.fx[q0], &b.fy[q0], &b.fz[q0]);
@@ -290,7 +292,8 @@ template <bool UpdateHistory>
 }
 
 template <bool UpdateHistory>
-[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, const ContactBlock& b) {
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m,
+                                           const ContactBlock& b) {
   for (int q = 0; q < m; ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
@@ -447,8 +450,9 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
   if (nt == 1) {
     pairs(0, total, load_.data(), update_history, record ? &contacts_ : nullptr, &bad);
   } else {
-    // Each thread owns a contiguous share of the pair stream and its own
-    // load buffer; the buffers are summed in thread order, so a run is
+    // Each thread owns a contiguous share of the pair stream, starting on a
+    // multiple of 64 (whole words of the touching bits), and its own load
+    // buffer; the buffers are summed in thread order, so a run is
     // reproducible for a given thread count.
     thread_loads_.resize(static_cast<std::size_t>(nt));
     thread_records_.resize(static_cast<std::size_t>(nt));
@@ -460,7 +464,9 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
       buf.assign(n, Load{});
       auto& recs = thread_records_[static_cast<std::size_t>(t)];
       recs.clear();
-      const auto share = [&](std::int64_t q) { return q == nt ? total : (total * q / nt) & ~std::int64_t{63}; };
+      const auto share = [&](std::int64_t q) {
+        return q == nt ? total : (total * q / nt) & ~std::int64_t{63};
+      };
       pairs(share(t), share(t + 1), buf.data(), update_history,
             record ? &recs : nullptr, &bads[t % 256]);
 #pragma omp barrier

@@ -97,7 +97,8 @@ void Simulation::rebuild() {
     const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
                                       slot_of_input_[static_cast<std::size_t>(c.b)], sign);
     // History is the row particle's displacement relative to the other.
-    if (k >= 0) list_.set_history(static_cast<std::size_t>(k), {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
+    if (k >= 0)
+      list_.set_history(static_cast<std::size_t>(k), {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
   }
   drift_bound_ = 0.0;
   ++rebuilds_;

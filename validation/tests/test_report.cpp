@@ -75,6 +75,15 @@ fs::path quick_criteria(const fs::path& dir) {
   return out;
 }
 
+// The options every test starts from: the campaign folder and its criteria.
+dv::ReportOptions options_for(const fs::path& dir, bool figures) {
+  dv::ReportOptions opt;
+  opt.dir = dir;
+  opt.criteria = quick_criteria(dir);
+  opt.figures = figures;
+  return opt;
+}
+
 bool matplotlib_available() {
   const auto py = dv::plot_python();
   if (py.empty()) return false;
@@ -95,10 +104,7 @@ TEST(Report, Base64MatchesKnownEncodings) {
 TEST(Report, FindsEveryObservablesFileAndFlagsDisagreement) {
   const fs::path dir = make_campaign_dir("report_noplot", true);
   EXPECT_EQ(dv::find_observables(dir).size(), 144U);
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
-  opt.figures = false;
+  const dv::ReportOptions opt = options_for(dir, false);
   const auto r = dv::write_report(opt);
   EXPECT_EQ(r.runs, 144U);
   EXPECT_TRUE(r.claims_failed());  // the shear-rate disagreement
@@ -115,18 +121,14 @@ TEST(Report, EmptyFolderIsASuiteError) {
   const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / ("empty_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
+  const dv::ReportOptions opt = options_for(dir, true);
   EXPECT_THROW(dv::write_report(opt), dembench::Error);
 }
 
 TEST(Report, EmbedsEveryFigure) {
   if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
   const fs::path dir = make_campaign_dir("report_plot", false);
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
+  const dv::ReportOptions opt = options_for(dir, true);
   const auto r = dv::write_report(opt);
   EXPECT_FALSE(r.claims_failed()) << r.markdown_text;
   EXPECT_EQ(r.figures.size(), dv::report_figures().size());
@@ -144,9 +146,7 @@ TEST(Report, RendersInHeadlessChromium) {
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (Debian package chromium)";
   if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
   const fs::path dir = make_campaign_dir("report_render", false);
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
+  const dv::ReportOptions opt = options_for(dir, true);
   const auto r = dv::write_report(opt);
   const std::vector<std::string> flags{"--headless",        "--no-sandbox",
                                        "--disable-gpu",     "--disable-background-networking",
@@ -206,10 +206,7 @@ TEST(Report, RendersInHeadlessChromium) {
 // the totals.
 TEST(Report, ShowsRigiditySeriesForSeveralKappas) {
   const fs::path dir = make_kappa_dir("report_kappa", {kStiff, kSoft});
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
-  opt.figures = false;
+  const dv::ReportOptions opt = options_for(dir, false);
   const auto r = dv::write_report(opt);
   EXPECT_EQ(r.runs, 144U);
   const std::string html = slurp(r.html);
@@ -231,10 +228,7 @@ TEST(Report, ShowsRigiditySeriesForSeveralKappas) {
 
 TEST(Report, OneKappaHasNoRigiditySection) {
   const fs::path dir = make_kappa_dir("report_one_kappa", {kSoft});
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
-  opt.figures = false;
+  const dv::ReportOptions opt = options_for(dir, false);
   const auto r = dv::write_report(opt);
   const std::string html = slurp(r.html);
   EXPECT_EQ(html.find("Rigidity series"), std::string::npos);
@@ -245,9 +239,7 @@ TEST(Report, OneKappaHasNoRigiditySection) {
 TEST(Report, EmbedsTheRigidityFigure) {
   if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
   const fs::path dir = make_kappa_dir("report_kappa_plot", {kStiff, kSoft});
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
+  const dv::ReportOptions opt = options_for(dir, true);
   const auto r = dv::write_report(opt);
   EXPECT_EQ(r.figures.size(), dv::report_figures().size() + 1);
   const std::string html = slurp(r.html);

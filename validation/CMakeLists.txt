@@ -33,6 +33,7 @@ if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(validation_tests unit
     SOURCES
       tests/synthetic.cpp
+      tests/synthetic_campaign.cpp
       tests/test_stats.cpp
       tests/test_geometry.cpp
       tests/test_extract.cpp

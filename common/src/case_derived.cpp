@@ -10,6 +10,15 @@
 
 namespace dembench {
 
+const char* to_string(GravityMode m) {
+  switch (m) {
+    case GravityMode::modified: return "modified";
+    case GravityMode::intruder_weight: return "intruder_weight";
+    case GravityMode::full: return "full";
+  }
+  return "?";
+}
+
 namespace {
 
 double sphere_mass(double density, double radius) {
@@ -72,6 +81,11 @@ DerivedQuantities derive_shear(const Case& c) {
       ? static_cast<long long>(std::floor(sc.geometry.box_x / sc.geometry.fin_spacing + 1e-9)) : 0;
   q.wall_particles = 2 * (per_row_x * per_row_z + fins * per_row_z);
   q.skin = sc.time.skin;
+  const double g = sc.gravity.g;
+  const double rho_l = bed.density;
+  const double rho_h = c.materials.at(sc.particles.intruder_material).density;
+  q.bed_gravity = sc.gravity.mode == GravityMode::full ? g : 0.0;
+  q.intruder_gravity = sc.gravity.mode == GravityMode::modified ? g * (1.0 - rho_l / rho_h) : g;
   return q;
 }
 

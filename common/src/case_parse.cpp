@@ -87,8 +87,10 @@ void read_shear(detail::ParseContext& ctx, Section& root, Case& c) {
   }
   {
     Section s = section("gravity");
-    const auto m = s.string("mode", false, {"modified", "full"});
-    sc.gravity.mode = m.value_or("modified") == "full" ? GravityMode::full : GravityMode::modified;
+    const auto m = s.string("mode", false, {"modified", "intruder_weight", "full"}).value_or("modified");
+    sc.gravity.mode = m == "full"              ? GravityMode::full
+                      : m == "intruder_weight" ? GravityMode::intruder_weight
+                                               : GravityMode::modified;
     sc.gravity.g = s.number_or("g", 9.81, detail::positive());
     s.finish();
   }

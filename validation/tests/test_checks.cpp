@@ -7,6 +7,7 @@
 #include "dembench/validation/checks.hpp"
 #include "dembench/validation/criteria.hpp"
 #include "synthetic.hpp"
+#include "synthetic_campaign.hpp"
 
 namespace dv = dembench::validation;
 

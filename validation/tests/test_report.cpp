@@ -9,6 +9,7 @@
 #include "dembench/subprocess.hpp"
 #include "dembench/validation/report.hpp"
 #include "synthetic.hpp"
+#include "synthetic_campaign.hpp"
 
 namespace dv = dembench::validation;
 namespace fs = std::filesystem;

@@ -8,6 +8,7 @@
 #include "dembench/validation/criteria.hpp"
 #include "dembench/validation/rigidity.hpp"
 #include "synthetic.hpp"
+#include "synthetic_campaign.hpp"
 
 namespace dv = dembench::validation;
 

@@ -22,7 +22,13 @@ struct Material {
 };
 
 enum class Boundary { constant_pressure, constant_volume };
-enum class GravityMode { modified, full };  // modified: only intruders feel g
+// Production gravity (docs/design.md, "Gravity"):
+//   modified        the paper's setting: each intruder feels its net weight
+//                   (1 - rho_l/rho_h) m_h g, the bed nothing (agrees with Eq. 3);
+//   intruder_weight each intruder feels its full weight m_h g, the bed nothing;
+//   full            every free particle feels its full weight.
+enum class GravityMode { modified, intruder_weight, full };
+const char* to_string(GravityMode m);
 
 // The contact law is SPEC §4; only its parameters vary between cases.
 struct ContactSettings {
@@ -155,6 +161,10 @@ struct DerivedQuantities {
   long long estimated_bed_particles = 0;  // at phi = 0.6
   long long wall_particles = 0;
   double skin = 0.0;
+  // Production gravity as accelerations along -y (m/s^2), one per kind, so
+  // that every engine applies the same force: F = m * acceleration.
+  double bed_gravity = 0.0;             // g for full, else 0
+  double intruder_gravity = 0.0;        // g (1 - rho_l/rho_h) for modified, else g
   double collision_duration = 0.0;      // s, collision cases: approach + 3 contact times
   double relative_speed = 0.0;          // m/s, collision cases: |v_a - v_b| along the normal
 };

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -63,7 +64,8 @@ struct RunInfo {
   double rho_light = kNaN;
   double rho_heavy = kNaN;
   double g = 9.81;
-  bool full_gravity = false;
+  bool full_gravity = false;         // gravity_mode == "full"
+  std::string gravity_mode = "modified";  // "modified", "intruder_weight" or "full"
   bool constant_volume = false;
   double pressure_setpoint = kNaN;
   double top_velocity = kNaN;
@@ -82,9 +84,27 @@ struct RunInfo {
   double loop_seconds = kNaN;
 };
 
+// Whether the run was steady and held its set boundary over the window
+// (docs/design.md, "Run health"). Every claim excludes unhealthy runs; the
+// report lists them with their reasons.
+struct RunHealth {
+  bool judged = false;          // false: no wall record or no set pressure to judge by
+  bool healthy = false;         // judged and every criterion met
+  std::vector<std::string> reasons;  // one full sentence per criterion not met
+  double top_expected = kNaN;       // Pa: the set P (constant pressure)
+  double top_measured = kNaN;       // Pa, window mean
+  double bottom_expected = kNaN;    // Pa: P + the intruders' (and bed's) gravitational load per area
+  double bottom_measured = kNaN;
+  double pressure_tolerance = kNaN; // relative
+  double gap_drift = kNaN;          // relative change of the gap over the window (trend x duration / mean)
+  double gap_drift_err = kNaN;
+  double gap_drift_max = kNaN;
+};
+
 struct Observables {
   RunInfo run;
   SteadyWindow window;
+  RunHealth health;
   std::map<std::string, Measurement> values;
   // Throws Error naming the observable when absent.
   [[nodiscard]] const Measurement& at(const std::string& name) const;
@@ -101,6 +121,10 @@ struct ExtractOptions {
   double stationarity_sigma = 3.0;
   std::optional<double> t_start;       // overrides the case stages when set
   std::optional<double> t_end;
+  // Run health (RunHealth): wall pressures within this relative tolerance of
+  // their expected values, and the gap's drift over the window below this.
+  double health_pressure_tolerance = 0.10;
+  double health_gap_drift_max = 0.02;
 };
 
 // Names of the values extract() fills (those that the run supports).

@@ -280,6 +280,7 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
   std::mutex records_mutex;
   for (const auto& job : camp.jobs)
     for (const auto& engine : o.engines) {
+      if (!job.runs_on(engine)) continue;  // outside the sweep's declared subset
       const JobPaths p = layout.job(job.name, engine);
       const std::string sha = job.spec.sha256();
       if (is_complete(p, sha)) {

@@ -30,6 +30,7 @@ fs::path emit_slurm(const CampaignOptions& o) {
                                  (dir / "state.h5").string());
     }
     for (const auto& engine : o.engines) {
+      if (!job.runs_on(engine)) continue;
       const JobPaths p = layout.job(job.name, engine);
       std::string ranks;
       if (engine == "liggghts" && o.ranks > 1) ranks = fmt::format(" --ranks {}", o.ranks);

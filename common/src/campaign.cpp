@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -88,6 +89,39 @@ bool is_campaign_file(const std::filesystem::path& file) {
   }
 }
 
+bool CampaignJob::runs_on(const std::string& engine) const {
+  return engines.empty() || std::find(engines.begin(), engines.end(), engine) != engines.end();
+}
+
+namespace {
+
+// `engines = ["reference", "liggghts"]`: a non-empty list of names. Whether
+// each names a registered engine is the app's question, not the case
+// reader's (common knows no registry).
+std::vector<std::string> engine_list(detail::ParseContext& ctx, const toml::table& st,
+                                     const std::string& sweep) {
+  std::vector<std::string> out;
+  const toml::node* n = st.get("engines");
+  if (n == nullptr) return out;
+  const auto* arr = n->as_array();
+  const std::string key = fmt::format("sweep.{}.engines", sweep);
+  if (arr == nullptr || arr->empty()) {
+    ctx.add(line_of(*n), key, "must be a non-empty array of engine names.");
+    return out;
+  }
+  for (const auto& e : *arr) {
+    const auto v = e.value<std::string>();
+    if (!v || v->empty()) {
+      ctx.add(line_of(e), key, "every entry must be an engine name in quotes.");
+      continue;
+    }
+    out.push_back(*v);
+  }
+  return out;
+}
+
+}  // namespace
+
 Campaign load_campaign(const std::filesystem::path& file) {
   detail::ParseContext ctx;
   ctx.file = file.string();
@@ -134,6 +168,8 @@ Campaign load_campaign(const std::filesystem::path& file) {
     const std::string sweep_name = s.string("name", true).value_or(fmt::format("sweep{}", si));
     const toml::table* vary = s.table("vary", false);
     const toml::table* set = s.table("set", false);
+    s.known("engines");
+    const std::vector<std::string> engines = engine_list(ctx, *st, sweep_name);
     s.finish();
     std::vector<Axis> axes;
     if (vary != nullptr)
@@ -152,6 +188,7 @@ Campaign load_campaign(const std::filesystem::path& file) {
       toml::table t = base_table;
       CampaignJob job;
       job.sweep = sweep_name;
+      job.engines = engines;
       if (set != nullptr)
         for (const auto& [k, v] : *set) {
           set_path(t, std::string(k.str()), v);

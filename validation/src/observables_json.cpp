@@ -31,6 +31,42 @@ std::string get_str(const json& j, const char* key) {
   return it->get<std::string>();
 }
 
+json health_json(const RunHealth& h) {
+  return {{"judged", h.judged},
+          {"healthy", h.healthy},
+          {"reasons", h.reasons},
+          {"top_expected", num(h.top_expected)},
+          {"top_measured", num(h.top_measured)},
+          {"bottom_expected", num(h.bottom_expected)},
+          {"bottom_measured", num(h.bottom_measured)},
+          {"pressure_tolerance", num(h.pressure_tolerance)},
+          {"gap_drift", num(h.gap_drift)},
+          {"gap_drift_err", num(h.gap_drift_err)},
+          {"gap_drift_max", num(h.gap_drift_max)}};
+}
+
+// Observables 1.0 files have no health: read as not judged, so that no claim
+// uses them unawares.
+RunHealth health_from_json(const json& j) {
+  RunHealth h;
+  h.judged = j.value("judged", false);
+  h.healthy = h.judged && j.value("healthy", false);
+  if (const auto it = j.find("reasons"); it != j.end() && it->is_array())
+    for (const auto& r : *it)
+      if (r.is_string()) h.reasons.push_back(r.get<std::string>());
+  if (!h.judged && h.reasons.empty())
+    h.reasons.push_back("The observables file records no run health (schema 1.0).");
+  h.top_expected = get_num(j, "top_expected");
+  h.top_measured = get_num(j, "top_measured");
+  h.bottom_expected = get_num(j, "bottom_expected");
+  h.bottom_measured = get_num(j, "bottom_measured");
+  h.pressure_tolerance = get_num(j, "pressure_tolerance");
+  h.gap_drift = get_num(j, "gap_drift");
+  h.gap_drift_err = get_num(j, "gap_drift_err");
+  h.gap_drift_max = get_num(j, "gap_drift_max");
+  return h;
+}
+
 }  // namespace
 
 const Measurement& Observables::at(const std::string& name) const {
@@ -60,7 +96,9 @@ json to_json(const Observables& o) {
               {"rho_light", num(r.rho_light)},
               {"rho_heavy", num(r.rho_heavy)},
               {"g", num(r.g)},
-              {"gravity", r.full_gravity ? "full" : "modified"},
+              {"gravity", r.gravity_mode},
+              {"bed_gravity", num(r.bed_gravity)},
+              {"intruder_gravity", num(r.intruder_gravity)},
               {"boundary", r.constant_volume ? "constant_volume" : "constant_pressure"},
               {"pressure_setpoint", num(r.pressure_setpoint)},
               {"top_velocity", num(r.top_velocity)},
@@ -80,6 +118,7 @@ json to_json(const Observables& o) {
                  {"t_end", num(w.t_end)},             {"frames", w.frames},
                  {"wall_samples", w.wall_samples},    {"dropped_blocks", w.dropped_blocks},
                  {"test_blocks", w.test_blocks},      {"end_reason", w.end_reason}};
+  j["health"] = health_json(o.health);
   json vals = json::object();
   for (const auto& [name, m] : o.values) {
     json e = {{"value", num(m.value)}, {"uncertainty", num(m.uncertainty)},
@@ -88,8 +127,8 @@ json to_json(const Observables& o) {
       e["tau_int"] = num(m.tau_int);
       e["tau_int_seconds"] = num(m.tau_int_seconds);
       e["block_size"] = m.block_size;
-      e["blocks"] = m.blocks;
     }
+    if (m.blocks > 0) e["blocks"] = m.blocks;
     if (m.samples > 0) e["samples"] = m.samples;
     if (std::isfinite(m.spread)) e["spread"] = m.spread;
     vals[name] = e;
@@ -118,7 +157,9 @@ Observables observables_from_json(const json& j, const std::string& label) {
   r.rho_light = get_num(run, "rho_light");
   r.rho_heavy = get_num(run, "rho_heavy");
   r.g = get_num(run, "g");
-  r.full_gravity = get_str(run, "gravity") == "full";
+  r.gravity_mode = get_str(run, "gravity");
+  r.bed_gravity = get_num(run, "bed_gravity");
+  r.intruder_gravity = get_num(run, "intruder_gravity");
   r.constant_volume = get_str(run, "boundary") == "constant_volume";
   r.pressure_setpoint = get_num(run, "pressure_setpoint");
   r.top_velocity = get_num(run, "top_velocity");
@@ -131,6 +172,7 @@ Observables observables_from_json(const json& j, const std::string& label) {
   r.preshear_time = get_num(run, "preshear_time");
   r.steps = get_int(run, "steps");
   r.loop_seconds = get_num(run, "loop_seconds");
+  fill_gravity(r);
   const json nn = run.value("n", json::object());
   r.n_total = get_int(nn, "total");
   r.n_bed = get_int(nn, "bed");
@@ -145,6 +187,7 @@ Observables observables_from_json(const json& j, const std::string& label) {
   o.window.dropped_blocks = get_int(w, "dropped_blocks");
   o.window.test_blocks = get_int(w, "test_blocks");
   o.window.end_reason = get_str(w, "end_reason");
+  o.health = health_from_json(j.value("health", json::object()));
   const json vals = j.value("observables", json::object());
   if (!vals.is_object())
     throw SchemaError(fmt::format("{}: 'observables' is not an object.", label));
@@ -213,6 +256,11 @@ std::string format_table(const Observables& o) {
                    "kappa = {:.4g}\n",
                    o.run.n_total, o.run.n_bed, o.run.n_intruder, o.run.n_wall, o.run.dt,
                    o.run.stiffness_scale, o.run.rigidity_kappa);
+  s << (o.health.healthy ? std::string("health: healthy") : std::string("health: UNHEALTHY"))
+    << fmt::format(" (top {:.4g} of {:.4g} Pa, bottom {:.4g} of {:.4g} Pa, drift {:+.2f} %)\n",
+                   o.health.top_measured, o.health.top_expected, o.health.bottom_measured,
+                   o.health.bottom_expected, 100.0 * o.health.gap_drift);
+  for (const auto& r : o.health.reasons) s << "  " << r << "\n";
   s << fmt::format("{:<30} {:>14} {:>12} {:<6} {:>10} {:>7}  {}\n", "observable", "value",
                    "uncertainty", "unit", "tau_int", "blocks", "method");
   for (const auto& [name, m] : o.values) {

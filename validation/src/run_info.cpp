@@ -1,5 +1,7 @@
 // RunInfo from the case text stored in the trajectory: kept apart from the
 // extractor core so synthetic trajectories can be measured without a case.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "dembench/case.hpp"
@@ -28,6 +30,9 @@ RunInfo run_info(const Trajectory& t, const Case& c) {
   r.rho_heavy = density(s.particles.intruder_material);
   r.g = s.gravity.g;
   r.full_gravity = s.gravity.mode == GravityMode::full;
+  r.gravity_mode = to_string(s.gravity.mode);
+  r.bed_gravity = dq.bed_gravity;
+  r.intruder_gravity = dq.intruder_gravity;
   r.constant_volume = s.driving.boundary == Boundary::constant_volume;
   r.pressure_setpoint = s.driving.pressure;
   r.top_velocity = s.driving.top_velocity;
@@ -41,6 +46,16 @@ RunInfo run_info(const Trajectory& t, const Case& c) {
   r.steps = t.timing.steps;
   r.loop_seconds = t.timing.loop_seconds;
   return r;
+}
+
+void fill_gravity(RunInfo& r) {
+  if (r.gravity_mode.empty()) r.gravity_mode = r.full_gravity ? "full" : "modified";
+  r.full_gravity = r.gravity_mode == "full";
+  if (!std::isfinite(r.bed_gravity)) r.bed_gravity = r.full_gravity ? r.g : 0.0;
+  if (!std::isfinite(r.intruder_gravity)) {
+    const bool net = r.gravity_mode == "modified" && r.rho_heavy > 0.0 && r.rho_light > 0.0;
+    r.intruder_gravity = net ? r.g * (1.0 - r.rho_light / r.rho_heavy) : r.g;
+  }
 }
 
 RunInfo run_info(const Trajectory& t) {

@@ -1,6 +1,7 @@
 #include "synthetic.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -41,6 +42,13 @@ std::vector<double> intruder_speeds(const SyntheticShear& s) {
   return v;
 }
 
+double weight_per_area(const SyntheticShear& s) {
+  const double r = 0.5 * s.d;
+  const double m = s.rho_heavy * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double g_net = 9.81 * (1.0 - s.rho_light / s.rho_heavy);
+  return s.intruders * m * g_net / (s.cells_x * s.d * s.cells_z * s.d);
+}
+
 RunInfo info_for(const SyntheticShear& s) {
   RunInfo r;
   r.engine = "synthetic";
@@ -54,6 +62,7 @@ RunInfo info_for(const SyntheticShear& s) {
   r.lx = s.cells_x * s.d;
   r.lz = s.cells_z * s.d;
   r.preshear_time = s.t0;
+  r.pressure_setpoint = s.pressure - 0.5 * weight_per_area(s);
   return r;
 }
 
@@ -104,6 +113,8 @@ Trajectory make_shear_trajectory(const SyntheticShear& s) {
     fr.velocity.assign(n, Vec3::Zero());
     fr.angular_velocity.assign(n, Vec3::Zero());
     const double elapsed = fr.time - s.t0;
+    const double duration = static_cast<double>(s.frames - 1) * s.frame_dt;
+    const double stretch = 1.0 + s.swell * (elapsed / duration - 0.5);
     for (std::size_t i = 0; i < n; ++i) {
       if (t.particles.kind[i] == ParticleKind::bed) {
         // Particles wander in x only, so the y-structure (and phi) is fixed.
@@ -123,6 +134,14 @@ Trajectory make_shear_trajectory(const SyntheticShear& s) {
                            s.position_noise_d * s.d * n01(rng);
       fr.velocity[i].y() = -speeds[static_cast<std::size_t>(k)];
     }
+    // Swelling about the bottom wall's surface (y = 0): walls, bed and
+    // intruders all move with the gap.
+    if (s.swell != 0.0)
+      for (std::size_t i = 0; i < n; ++i) {
+        const ParticleKind kind = t.particles.kind[i];
+        if (kind == ParticleKind::wall_top) fr.position[i].y() += h * (stretch - 1.0);
+        else if (kind != ParticleKind::wall_bottom) fr.position[i].y() *= stretch;
+      }
     if (s.contacts) {
       ContactList cl;
       const auto add = [&](std::size_t a, std::size_t b, double ov) {
@@ -147,9 +166,11 @@ Trajectory make_shear_trajectory(const SyntheticShear& s) {
     WallSample w;
     w.time = s.t0 + static_cast<double>(k) * 0.5 * s.frame_dt;
     const auto noisy = [&](double v) { return v * (1.0 + s.force_noise * n01(rng)); };
+    const double half_weight = 0.5 * weight_per_area(s);
     w.top_position = Vec3(0.0, h + r, 0.0);
-    w.top_force = Vec3(-noisy(s.tau_top * area), noisy(s.pressure * area), 0.0);
-    w.bottom_force = Vec3(noisy(s.tau_bottom * area), -noisy(s.pressure * area), 0.0);
+    w.top_force = Vec3(-noisy(s.tau_top * area),
+                       s.top_force_factor * noisy((s.pressure - half_weight) * area), 0.0);
+    w.bottom_force = Vec3(noisy(s.tau_bottom * area), -noisy((s.pressure + half_weight) * area), 0.0);
     t.walls.push_back(w);
   }
   t.timing.dt = 1e-5;

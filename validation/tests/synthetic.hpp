@@ -33,6 +33,15 @@ struct SyntheticShear {
   double sink_spread = 0.1;            // relative sd of the per-intruder speeds
   double position_noise_d = 0.05;      // white noise on intruder heights
   double pressure = 78.0;              // Pa, mean of top and bottom
+  // The bottom wall carries the intruders' net weight more than the top
+  // (weight_per_area); the set pressure is then the top's mean. Scale the
+  // top's recorded force by this to make a run whose top wall misses its set
+  // value (unhealthy).
+  double top_force_factor = 1.0;
+  // Uniform swelling: every height above the bottom wall scales with the
+  // gap, gap(t) = h (1 + swell (t - t_mid) / duration), so the mean gap is h.
+  // Intruders sink at sink_speed relative to the bed (in the scaled frame).
+  double swell = 0.0;
   double tau_top = 30.0, tau_bottom = 28.0;
   double force_noise = 0.05;           // relative, white
   bool contacts = false;               // ring contact set, see make_shear_trajectory
@@ -45,6 +54,8 @@ struct SyntheticShear {
 // negative overlap and (i, wall) with zero overlap that must not count: z = 3.
 Trajectory make_shear_trajectory(const SyntheticShear& s);
 RunInfo info_for(const SyntheticShear& s);
+// The intruders' net weight (modified gravity) per wall area, Pa.
+double weight_per_area(const SyntheticShear& s);
 // The true per-intruder speeds of the last trajectory made with this seed.
 std::vector<double> intruder_speeds(const SyntheticShear& s);
 

@@ -16,6 +16,10 @@ struct CampaignJob {
   std::string sweep;
   std::vector<std::pair<std::string, std::string>> overrides;  // dotted key -> value as TOML
   Case spec;
+  // The sweep's declared engines (`engines = [...]` in its table): a slow
+  // engine runs a stated subset of a campaign. Empty: every engine given.
+  std::vector<std::string> engines;
+  [[nodiscard]] bool runs_on(const std::string& engine) const;
 };
 
 struct Campaign {

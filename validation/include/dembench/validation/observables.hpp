@@ -21,7 +21,7 @@ namespace dembench::validation {
 
 inline constexpr const char* kObservablesSchema = "dembench-observables";
 inline constexpr int kObservablesSchemaMajor = 1;
-inline constexpr int kObservablesSchemaMinor = 0;
+inline constexpr int kObservablesSchemaMinor = 1;  // 1.1: health, gravity accelerations
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -65,7 +65,10 @@ struct RunInfo {
   double rho_heavy = kNaN;
   double g = 9.81;
   bool full_gravity = false;         // gravity_mode == "full"
-  std::string gravity_mode = "modified";  // "modified", "intruder_weight" or "full"
+  // "modified", "intruder_weight" or "full"; empty: from full_gravity (fill_gravity).
+  std::string gravity_mode;
+  double bed_gravity = kNaN;         // m/s^2 on bed particles in production (NaN: from the mode)
+  double intruder_gravity = kNaN;    // m/s^2 on intruders in production
   bool constant_volume = false;
   double pressure_setpoint = kNaN;
   double top_velocity = kNaN;
@@ -145,11 +148,16 @@ inline constexpr const char* shear_rate_dimless = "shear_rate_dimless";
 inline constexpr const char* segregation_velocity = "segregation_velocity";
 inline constexpr const char* segregation_velocity_dimless = "segregation_velocity_dimless";
 inline constexpr const char* density_ratio = "density_ratio";
+inline constexpr const char* max_overlap = "max_overlap";  // largest contact overlap / d
 }  // namespace obs
 
 // RunInfo from the case (parsed from header.case_text) and the trajectory.
 RunInfo run_info(const Trajectory& t);
 RunInfo run_info(const Trajectory& t, const Case& c);
+
+// Sets bed_gravity and intruder_gravity from gravity_mode, g and the
+// densities where they are not known (synthetic runs, observables 1.0).
+void fill_gravity(RunInfo& r);
 
 // The full extractor: run_info(t) then extract(t, info, options).
 Observables extract(const Trajectory& t, const ExtractOptions& options = {});

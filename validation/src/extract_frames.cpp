@@ -1,0 +1,213 @@
+// Per-frame series of the extractor: wall surfaces, the velocity profile's
+// slope, the packing fraction and the coordination number of the central
+// region (docs/design.md, "Observables").
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "dembench/error.hpp"
+#include "dembench/validation/geometry.hpp"
+#include "dembench/validation/stats.hpp"
+#include "extract_internal.hpp"
+
+namespace dembench::validation::detail {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The median of the wall spheres' inner extents is the monolayer's surface:
+// fins (a minority of the wall spheres) stick out by one diameter and must
+// not shift it.
+double surface(const Frame& f, const std::vector<std::size_t>& idx, const std::vector<double>& r,
+               double sign) {
+  std::vector<double> v;
+  v.reserve(idx.size());
+  for (auto i : idx) v.push_back(f.position[i].y() + sign * r[i]);
+  return median(std::move(v));
+}
+
+// No top wall spheres: follow the top wall's recorded motion.
+double top_from_walls(const Trajectory& t, double time) {
+  if (t.walls.empty()) return t.box.y_max;
+  const auto it = std::lower_bound(t.walls.begin(), t.walls.end(), time,
+                                   [](const WallSample& w, double v) { return w.time < v; });
+  const auto& w = it == t.walls.end() ? t.walls.back() : *it;
+  return t.box.y_max + w.top_position.y() - t.walls.front().top_position.y();
+}
+
+// Slope of bin-mean v_x against the bin's mean particle height, over bins
+// [lo, hi). The mean height rather than the bin centre, so that a linear
+// profile is recovered exactly however the particles sit in their bins.
+struct Bins {
+  std::vector<double> sum_v, sum_y;
+  std::vector<long long> count;
+};
+
+double profile_slope(const Bins& b, std::size_t lo, std::size_t hi) {
+  std::vector<double> xs, ys;
+  for (std::size_t k = lo; k < hi; ++k) {
+    if (b.count[k] == 0) continue;
+    const auto c = static_cast<double>(b.count[k]);
+    xs.push_back(b.sum_y[k] / c);
+    ys.push_back(b.sum_v[k] / c);
+  }
+  if (xs.size() < 3) return kNaN;
+  return fit_line(xs, ys).slope;
+}
+
+struct Region {
+  double a = 0.0, b = 0.0;  // central region in y
+  std::size_t bins = 0;
+  double width = 0.0;
+};
+
+Bins velocity_bins(const FrameContext& c, const Frame& f, const Region& r) {
+  Bins bins{std::vector<double>(r.bins, 0.0), std::vector<double>(r.bins, 0.0),
+            std::vector<long long>(r.bins, 0)};
+  for (auto i : c.groups.bed) {
+    const double y = f.position[i].y();
+    if (y < r.a || y >= r.b) continue;
+    const auto k = std::min(r.bins - 1, static_cast<std::size_t>((y - r.a) / r.width));
+    bins.sum_v[k] += f.velocity[i].x();
+    bins.sum_y[k] += y;
+    ++bins.count[k];
+  }
+  return bins;
+}
+
+// Full gravity localises the shear, so the global slope is not what the
+// intruders feel: the profile around their mean depth.
+double local_slope(const FrameContext& c, const Frame& f, const Region& r, const Bins& bins) {
+  double yi = 0.0;
+  for (auto i : c.groups.intruder) yi += f.position[i].y();
+  yi /= static_cast<double>(c.groups.intruder.size());
+  const double half = c.opt.local_half_width_d * c.d;
+  const double kc = (yi - r.a) / r.width;
+  const double hk = std::max(1.5, half / r.width);
+  const auto nb = static_cast<double>(r.bins);
+  const auto lo = static_cast<std::size_t>(std::clamp(std::floor(kc - hk + 0.5), 0.0, nb - 3.0));
+  const auto hi = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::max(0.0, std::ceil(kc + hk - 0.5))), lo + 3, r.bins);
+  return profile_slope(bins, lo, hi);
+}
+
+// Also returns, through max_overlap, the frame's largest overlap (m): the
+// report states it, since a soft law is trusted only while overlaps stay small.
+double coordination(const FrameContext& c, std::size_t fi, const Region& r,
+                    std::vector<int>& contacts_of, double& max_overlap) {
+  const std::size_t n = c.t.particles.size();
+  const ContactList& cl = c.t.contacts[fi];
+  const Frame& f = c.t.frames[fi];
+  std::fill(contacts_of.begin(), contacts_of.end(), 0);
+  for (std::size_t k = 0; k < cl.size(); ++k) {
+    if (!(cl.overlap[k] > 0.0)) continue;
+    max_overlap = std::max(max_overlap, cl.overlap[k]);
+    const auto p = cl.pair[k];
+    if (p[0] < 0 || p[1] < 0 || static_cast<std::size_t>(p[0]) >= n ||
+        static_cast<std::size_t>(p[1]) >= n)
+      throw SchemaError(fmt::format("{}: contact {} of frame {} names particle {} or {}, "
+                                    "outside 0..{}.",
+                                    c.label, k, fi, p[0], p[1], n - 1));
+    ++contacts_of[static_cast<std::size_t>(p[0])];
+    ++contacts_of[static_cast<std::size_t>(p[1])];
+  }
+  long long nb_in = 0, nc = 0;
+  for (auto i : c.groups.bed) {
+    const double y = f.position[i].y();
+    if (y < r.a || y >= r.b) continue;
+    ++nb_in;
+    nc += contacts_of[i];
+  }
+  return nb_in > 0 ? static_cast<double>(nc) / static_cast<double>(nb_in) : kNaN;
+}
+
+}  // namespace
+
+Groups group_particles(const ParticleTable& p) {
+  Groups g;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    switch (p.kind[i]) {
+      case ParticleKind::bed: g.bed.push_back(i); break;
+      case ParticleKind::intruder: g.intruder.push_back(i); break;
+      case ParticleKind::wall_bottom: g.bottom.push_back(i); break;
+      case ParticleKind::wall_top: g.top.push_back(i); break;
+    }
+  }
+  return g;
+}
+
+void FrameSeries::erase_front(std::size_t count) {
+  const auto trim = [count](auto& v) {
+    if (!v.empty()) v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(count, v.size())));
+  };
+  trim(frame);
+  for (auto* v : {&time, &bottom, &top, &shear_rate, &shear_rate_local, &phi, &z,
+                  &intruder_clearance, &max_overlap})
+    trim(*v);
+}
+
+FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) {
+  const Trajectory& t = c.t;
+  const auto& rad = t.particles.radius;
+  const double exclusion = c.opt.wall_exclusion_d * c.d;
+  const double stop_distance = c.opt.stop_intruder_distance_d * c.d;
+  const std::size_t n = t.particles.size();
+  FrameSeries fs;
+  std::vector<double> ys(n);
+  std::vector<int> contacts_of(n, 0);
+  win.end_reason = "end of trajectory";
+  for (std::size_t fi = 0; fi < t.frames.size(); ++fi) {
+    const Frame& f = t.frames[fi];
+    if (f.time < from) continue;
+    if (c.opt.t_end && f.time > *c.opt.t_end) {
+      win.end_reason = "requested";
+      break;
+    }
+    const double bottom = c.groups.bottom.empty() ? t.box.y_min : surface(f, c.groups.bottom, rad, 1.0);
+    const double top = c.groups.top.empty() ? top_from_walls(t, f.time) : surface(f, c.groups.top, rad, -1.0);
+    double clearance = kNaN;
+    for (auto i : c.groups.intruder) {
+      const double cl = f.position[i].y() - rad[i] - bottom;
+      clearance = std::isnan(clearance) ? cl : std::min(clearance, cl);
+    }
+    if (!fs.time.empty() && std::isfinite(clearance) && clearance < stop_distance) {
+      win.end_reason = "intruder near bottom wall";
+      break;
+    }
+    Region r{bottom + exclusion, top - exclusion, 0, 0.0};
+    if (!(r.b - r.a > c.d))
+      throw Error(fmt::format(
+          "{}: at t = {} s the central region (walls at y = {} and {} m, minus {} d each) is "
+          "thinner than one diameter.",
+          c.label, f.time, bottom, top, c.opt.wall_exclusion_d));
+    r.bins = static_cast<std::size_t>(std::max(3.0, std::floor((r.b - r.a) / (c.opt.bin_width_d * c.d))));
+    r.width = (r.b - r.a) / static_cast<double>(r.bins);
+    const Bins bins = velocity_bins(c, f, r);
+    fs.frame.push_back(fi);
+    fs.time.push_back(f.time);
+    fs.bottom.push_back(bottom);
+    fs.top.push_back(top);
+    fs.shear_rate.push_back(profile_slope(bins, 0, r.bins));
+    fs.intruder_clearance.push_back(clearance);
+    if (c.info.full_gravity && !c.groups.intruder.empty())
+      fs.shear_rate_local.push_back(local_slope(c, f, r, bins));
+    // Every sphere (walls' fins included where they reach in): the slab
+    // volume is exact.
+    for (std::size_t i = 0; i < n; ++i) ys[i] = f.position[i].y();
+    fs.phi.push_back(slab_packing_fraction(ys, rad, r.a, r.b, c.lx, c.lz));
+    if (c.have_contacts) {
+      double overlap = 0.0;
+      fs.z.push_back(coordination(c, fi, r, contacts_of, overlap));
+      fs.max_overlap.push_back(overlap / c.d);
+    }
+  }
+  return fs;
+}
+
+}  // namespace dembench::validation::detail

@@ -1,0 +1,70 @@
+#pragma once
+// The extractor's parts (docs/design.md, "Observables"), shared by the
+// files that implement them: per-frame series, wall series, run health and
+// the segregation velocity. Internal to dembench::validation.
+#include <string>
+#include <vector>
+
+#include "dembench/trajectory.hpp"
+#include "dembench/validation/observables.hpp"
+
+namespace dembench::validation::detail {
+
+struct Groups {
+  std::vector<std::size_t> bed, intruder, bottom, top;
+};
+Groups group_particles(const ParticleTable& p);
+
+// One value per production frame, all of the same length as `time`.
+struct FrameSeries {
+  std::vector<std::size_t> frame;      // index into Trajectory::frames
+  std::vector<double> time, bottom, top;  // wall surfaces, m
+  std::vector<double> shear_rate, shear_rate_local, phi, z, intruder_clearance;
+  std::vector<double> max_overlap;      // largest contact overlap of the frame, in d
+  void erase_front(std::size_t count);
+};
+
+struct FrameContext {
+  const Trajectory& t;
+  const RunInfo& info;
+  const ExtractOptions& opt;
+  const Groups& groups;
+  std::string label;
+  double d = 0.0;
+  double lx = 0.0, lz = 0.0;
+  bool have_contacts = false;
+};
+
+// Every production frame from `from` on, up to the end conditions; sets
+// the window's end reason.
+FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win);
+
+struct WallSeries {
+  std::vector<double> time, p_top, p_bottom, p_mean, tau_top, tau_bottom, tau_mean;
+};
+WallSeries wall_series(const Trajectory& t, double area, double from, double to);
+
+// Mean and error of a series (block average); the unit is recorded.
+Measurement from_series(const std::vector<double>& x, double sample_interval,
+                        const std::string& unit);
+double interval_of(const std::vector<double>& times);
+
+// Relative change of y over the window, from a straight-line trend:
+// slope * (t_end - t_start) / mean(y), with its correlation-inflated error.
+struct Drift {
+  double value = kNaN;
+  double error = kNaN;
+};
+Drift relative_drift(const std::vector<double>& t, const std::vector<double>& y);
+
+// The gravitational force on every free particle (N, along -y) during
+// production: what the bottom wall carries besides the load.
+double gravitational_load(const Trajectory& t, const Groups& g, const RunInfo& info);
+
+RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSeries& ws,
+                       double weight_per_area, const ExtractOptions& opt);
+
+// v_s relative to the bed (scaled height), with its block and intruder errors.
+void add_segregation(const FrameContext& c, const FrameSeries& fs, Observables& o);
+
+}  // namespace dembench::validation::detail

@@ -4,11 +4,23 @@ add_library(dembench_validation
   src/stats.cpp
   src/geometry.cpp
   src/extract.cpp
+  src/extract_frames.cpp
+  src/extract_walls.cpp
+  src/extract_health.cpp
+  src/extract_segregation.cpp
   src/run_info.cpp
   src/observables_json.cpp
   src/fits.cpp
+  src/fits_segments.cpp
+  src/fits_origin.cpp
   src/criteria.cpp
+  src/verdict.cpp
   src/checks.cpp
+  src/check_collapse.cpp
+  src/check_density.cpp
+  src/check_transition.cpp
+  src/check_mu.cpp
+  src/check_beta.cpp
   src/agreement.cpp
   src/rigidity.cpp
   src/plotting.cpp
@@ -37,8 +49,14 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_stats.cpp
       tests/test_geometry.cpp
       tests/test_extract.cpp
+      tests/test_health.cpp
+      tests/test_segregation.cpp
       tests/test_fits.cpp
+      tests/test_verdict.cpp
       tests/test_checks.cpp
+      tests/test_check_transition.cpp
+      tests/test_check_density.cpp
+      tests/test_check_beta.cpp
       tests/test_report.cpp
       tests/test_rigidity.cpp
     LIBS dembench::validation

@@ -9,8 +9,12 @@ This script only draws; every number comes from the suite. It writes
 OUTDIR/<name>.png for every name in series["figures"]. Engines are told
 apart by colour, density ratios by marker (circle 2, triangle 3, square 6, as
 in the paper); constant-volume runs are drawn open, full-gravity runs with a
-cross. The "rigidity" figure (only when the runs hold several rigidities κ,
-from series["rigidity"]) colours by κ and tells engines apart by marker.
+cross. Runs excluded from the claims (unhealthy or not judged) are drawn as
+grey crosses in Fig. 2b only. Each fit is labelled with its check's verdict
+(green pass, red fail, amber inconclusive); a z(I) fit whose breakpoint the
+data cannot locate is drawn dashed. The "rigidity" figure (only when the runs
+hold several rigidities κ, from series["rigidity"]) colours by κ and tells
+engines apart by marker.
 """
 import json
 import math
@@ -24,6 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
 
 MARKERS = {2.0: "o", 3.0: "^", 6.0: "s"}
+VERDICT_COLOURS = {"pass": "#2e7d32", "fail": "#c62828", "inconclusive": "#e0a000"}
 COLOURS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 
@@ -61,6 +66,36 @@ def points(ax, engine, colour, xkey, yfun, xerr=None, yerr=None, label=True):
             ax.errorbar(x, y, yerr=yerr(r), color=colour, linestyle="none", linewidth=0.6)
         drawn += 1
     return drawn
+
+
+def verdict_of(engine, check_id):
+    return engine.get("verdicts", {}).get(check_id, {}).get("status", "inconclusive")
+
+
+def verdict_notes(ax, engines, checks, y0=0.97):
+    """One line per engine and check, coloured by verdict, top left in the axes."""
+    y = y0
+    for e in engines:
+        for check_id, label in checks:
+            v = verdict_of(e, check_id)
+            ax.text(0.02, y, f'{e["name"]}: {label} {v}', transform=ax.transAxes, fontsize=6,
+                    va="top", color=VERDICT_COLOURS.get(v, "0.3"))
+            y -= 0.045
+
+
+def excluded_points(ax, engines, xkey, yfun):
+    """The runs no claim used, as grey crosses; returns how many were drawn."""
+    xs, ys = [], []
+    for e in engines:
+        for r in e.get("excluded", []):
+            x, y = r.get(xkey), yfun(r)
+            if finite(x, y):
+                xs.append(x)
+                ys.append(y)
+    if xs:
+        ax.plot(xs, ys, linestyle="none", marker="x", color="0.6", markersize=5,
+                label="excluded (unhealthy or not judged)")
+    return len(xs)
 
 
 def log_if_wide(ax, values, axis="x"):
@@ -139,6 +174,8 @@ def fig2a(engines, path):
 def fig2b(engines, path):
     fig, ax = plt.subplots(figsize=(8.0, 4.8))
     n = sum(points(ax, e, COLOURS[k % len(COLOURS)], "I", vs, yerr=vs_err) for k, e in enumerate(engines))
+    excluded_points(ax, engines, "I", vs)
+    verdict_notes(ax, engines, [("i_collapse", "I-collapse")])
     ax.set_xlabel("I = γ̇ d sqrt(ρ_l / P)")
     ax.set_ylabel("v̄_s")
     ax.set_title("Fig. 2b: segregation velocity against inertia number")
@@ -222,8 +259,12 @@ def fig5a(engines, path):
         t = e["transition"]
         if t["ok"] and i_all:
             xs = geomspace(min(i_all), max(i_all))
-            ins.plot(xs, [z_model(t, x) for x in xs], color=c, linewidth=0.8)
+            # Dashed: a fit the data cannot locate, drawn only to show it.
+            ins.plot(xs, [z_model(t, x) for x in xs], color=c, linewidth=0.8,
+                     linestyle="-" if t.get("located") else "--")
             ins.axvline(t["i_c"], color=c, linewidth=0.5, linestyle=":")
+    verdict_notes(ax, engines, [("transition_breakpoint", "z breakpoint"),
+                                ("mu_saturation", "μ_eff saturation")])
     ax.set_xlabel("I")
     ax.set_ylabel("μ_eff = τ / P")
     ax.set_title("Fig. 5a: effective friction (inset: coordination number)")
@@ -254,7 +295,8 @@ def fig5b(engines, path):
             if b["ok"]:
                 ax.plot(xs, [z_model(t, x) * x / (6.0 * b["beta"]) for x in xs], color=c,
                         linewidth=0.8, linestyle="--",
-                        label=f'{e["name"]}: fitted β = {b["beta"]:.3g} ± {b["beta_err"]:.2g}')
+                        label=f'{e["name"]}: fitted β = {b["beta"]:.3g} ± {b["beta_err"]:.2g} '
+                              f'({verdict_of(e, "beta")})')
     ax.set_xlabel("I")
     ax.set_ylabel("v̄_s sqrt(ρ̄) / (ρ̄ − 1)")
     ax.set_title("Fig. 5b: Eq. 7 scaling against I (inset: packing fraction)")
@@ -348,14 +390,12 @@ def rigidity(series, path):
     aphi.set_title("packing fraction (star: φ at I_c)")
     amu.set_title("effective friction with two-segment fits")
 
+    # μ_eff's line is broken at the same I_c, so only the z breakpoint is drawn.
     n = against_kappa(aic, series, lambda g: g["transition"]["i_c"] if g["transition"]["ok"] else None,
                       lambda g: g["transition"].get("i_c_se"), label="I_c (z)")
-    against_kappa(aic, series, lambda g: g["mu_fit"]["i_sat"] if g["mu_fit"]["ok"] else None,
-                  lambda g: g["mu_fit"].get("i_sat_err"), label="I_sat (μ_eff)",
-                  marker_of=lambda k: "x", offset=1.03)
     aic.axhline(0.5, color="0.5", linewidth=0.6, linestyle="--")
     aic.set_ylabel("I at the transition")
-    aic.set_title("z breakpoint I_c and μ_eff saturation")
+    aic.set_title("z breakpoint I_c")
     empty_note(aic, n)
     n = against_kappa(abeta, series, lambda g: g["beta"]["beta"] if g["beta"]["ok"] else None,
                       lambda g: g["beta"].get("beta_err"))

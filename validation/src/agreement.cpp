@@ -1,5 +1,6 @@
 // Cross-engine agreement (SPEC §8.5): every pair of engines, every case they
-// both ran, every listed observable.
+// both ran healthily, every listed observable. Inconclusive when no case is
+// shared; otherwise the fraction of agreeing cases decides.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -28,10 +29,13 @@ void compare_engines(const std::vector<Observables>& runs, const Criteria& crite
   std::map<std::string, std::string> case_names;
   std::set<std::string> engines;
   for (const auto& o : runs) {
+    // Every engine is paired, so a pair without healthy shared cases shows
+    // as inconclusive rather than vanishing.
+    engines.insert(o.run.engine);
+    if (!exclusion_reasons(o).empty()) continue;  // unhealthy runs enter no claim
     const std::string key = o.run.case_sha256.empty() ? o.run.case_name : o.run.case_sha256;
     by_case[key].emplace(o.run.engine, &o);
     case_names[key] = o.run.case_name;
-    engines.insert(o.run.engine);
   }
   const std::vector<std::string> eng(engines.begin(), engines.end());
   for (std::size_t a = 0; a < eng.size(); ++a) {
@@ -85,8 +89,8 @@ void compare_engines(const std::vector<Observables>& runs, const Criteria& crite
           out.agreement.push_back(e);
         }
         if (shared == 0) {
-          r.status = CheckStatus::skipped;
-          r.detail = "no case measured by both engines";
+          r.status = CheckStatus::inconclusive;
+          r.detail = "no case measured by both engines (healthy runs only)";
         } else {
           r.value = static_cast<double>(agreed) / static_cast<double>(shared);
           r.uncertainty = kNaN;

@@ -1,3 +1,5 @@
+// Least squares, master curves, power laws, percentile intervals and the
+// distinct levels of a sweep (fits.hpp).
 #include "dembench/validation/fits.hpp"
 
 #include <algorithm>
@@ -12,6 +14,7 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
+// Linear interpolation between order statistics.
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return kNan;
   std::sort(v.begin(), v.end());
@@ -19,49 +22,6 @@ double quantile(std::vector<double> v, double q) {
   const auto k = static_cast<std::size_t>(std::floor(pos));
   const double f = pos - static_cast<double>(k);
   return k + 1 < v.size() ? v[k] * (1.0 - f) + v[k + 1] * f : v[k];
-}
-
-double sd(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  double m = 0.0;
-  for (double x : v) m += x;
-  m /= static_cast<double>(v.size());
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-// Least squares of the continuous two-segment line at a fixed breakpoint,
-// through its 3x3 normal equations: the breakpoint search calls this
-// hundreds of times per fit and thousands of fits per bootstrap.
-struct SegmentFit {
-  Eigen::Vector3d coef = Eigen::Vector3d::Zero();
-  double sse = std::numeric_limits<double>::infinity();
-};
-
-SegmentFit segment_lsq(const std::vector<double>& u, const std::vector<double>& v, double uc) {
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    const double du = u[i] - uc;
-    const Eigen::Vector3d row(1.0, std::min(du, 0.0), std::max(du, 0.0));
-    ata.noalias() += row * row.transpose();
-    atb.noalias() += row * v[i];
-  }
-  SegmentFit f;
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return f;
-  f.coef = ldlt.solve(atb);
-  // SSE from the residuals themselves: the normal-equation shortcut loses
-  // precision when the fit is nearly exact.
-  double sse = 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    const double du = u[i] - uc;
-    const double r = v[i] - f.coef(0) - f.coef(1) * std::min(du, 0.0) - f.coef(2) * std::max(du, 0.0);
-    sse += r * r;
-  }
-  f.sse = sse;
-  return f;
 }
 
 }  // namespace
@@ -103,6 +63,50 @@ bool MasterCurve::covers(double x, double margin) const {
   return n > 0 && std::log(x) >= std::log(x_min) - margin && std::log(x) <= std::log(x_max) + margin;
 }
 
+double WeightedLsq::chi2_red() const {
+  return dof > 0 ? chi2 / static_cast<double>(dof) : kNan;
+}
+
+WeightedLsq weighted_least_squares(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
+                                   const std::vector<double>& sigma) {
+  Eigen::MatrixXd xw = x;
+  Eigen::VectorXd yw = y;
+  // Weighted only when every point has a usable error: one zero error would
+  // take all the weight, and dropping points silently would hide them.
+  const bool usable = static_cast<Eigen::Index>(sigma.size()) >= x.rows() &&
+                      std::all_of(sigma.begin(), sigma.begin() + x.rows(),
+                                  [](double s) { return std::isfinite(s) && s > 0.0; });
+  if (usable) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      const double w = 1.0 / sigma[static_cast<std::size_t>(i)];
+      xw.row(i) *= w;
+      yw(i) *= w;
+    }
+  }
+  const LsqResult r = least_squares(xw, yw);
+  WeightedLsq out;
+  out.coef = r.coef;
+  out.chi2 = r.sse;
+  out.dof = r.dof;
+  if (!usable) {
+    // No errors to weigh by: ordinary least squares, errors from the scatter.
+    out.cov = r.dof > 0 ? r.cov : Eigen::MatrixXd::Constant(x.cols(), x.cols(), kNan);
+    return out;
+  }
+  // least_squares scales by s^2 = chi2/dof; undo that and apply the Birge ratio.
+  const double s2 = r.dof > 0 ? r.sse / static_cast<double>(r.dof) : 0.0;
+  if (s2 > 0.0) {
+    out.cov = r.cov / s2 * std::max(1.0, s2);
+  } else if (r.dof > 0) {
+    // An exact fit: the stated errors alone.
+    const Eigen::MatrixXd xtx = xw.transpose() * xw;
+    out.cov = xtx.completeOrthogonalDecomposition().pseudoInverse();
+  } else {
+    out.cov = Eigen::MatrixXd::Constant(x.cols(), x.cols(), kNan);  // nothing left to judge by
+  }
+  return out;
+}
+
 MasterCurve fit_master_curve(const std::vector<double>& x, const std::vector<double>& y) {
   MasterCurve m;
   std::vector<double> xs, ys;
@@ -121,7 +125,13 @@ MasterCurve fit_master_curve(const std::vector<double>& x, const std::vector<dou
   }
   m.x_min = *std::min_element(xs.begin(), xs.end());
   m.x_max = *std::max_element(xs.begin(), xs.end());
-  const Eigen::Index order = m.n >= 5 ? 3 : 2;
+  // More terms with more points, so a curve with a saturation is followed
+  // rather than misfit (a misfit counts as scatter for both variables alike
+  // and hides which collapses better); never more terms than distinct x, so
+  // the curve between clusters of x stays determined.
+  const auto by_n = static_cast<Eigen::Index>(m.n >= 20 ? 5 : m.n >= 10 ? 4 : m.n >= 5 ? 3 : 2);
+  const auto distinct = static_cast<Eigen::Index>(distinct_levels(xs, {}, 0.05).size());
+  const Eigen::Index order = std::min(by_n, std::max<Eigen::Index>(2, distinct));
   const auto n = static_cast<Eigen::Index>(m.n);
   Eigen::MatrixXd a(n, order);
   Eigen::VectorXd b(n);
@@ -139,150 +149,6 @@ MasterCurve fit_master_curve(const std::vector<double>& x, const std::vector<dou
   m.cov = r.cov;
   m.rel_scatter = mean_abs > 0.0 ? std::sqrt(r.sse / static_cast<double>(n)) / mean_abs : kNan;
   return m;
-}
-
-TwoSegmentFit fit_two_segment(const std::vector<double>& u, const std::vector<double>& v,
-                              std::size_t min_side) {
-  TwoSegmentFit best;
-  const std::size_t n = std::min(u.size(), v.size());
-  min_side = std::max<std::size_t>(min_side, 2);
-  if (n < 2 * min_side + 1) return best;
-  std::vector<double> us(u.begin(), u.begin() + static_cast<std::ptrdiff_t>(n));
-  std::sort(us.begin(), us.end());
-  // Breakpoints strictly inside, so each side keeps min_side distinct points.
-  const double lo = us[min_side - 1];
-  const double hi = us[n - min_side];
-  if (!(hi > lo)) return best;
-  best.sse = std::numeric_limits<double>::infinity();
-  const auto scan = [&](double a, double b, int steps) {
-    for (int k = 0; k <= steps; ++k) {
-      const double uc = a + (b - a) * static_cast<double>(k) / steps;
-      const SegmentFit r = segment_lsq(u, v, uc);
-      if (r.sse < best.sse) {
-        best.ok = true;
-        best.sse = r.sse;
-        best.u_c = uc;
-        best.level = r.coef(0);
-        best.slope_lo = r.coef(1);
-        best.slope_hi = r.coef(2);
-      }
-    }
-  };
-  constexpr int kGrid = 200;
-  scan(lo, hi, kGrid);
-  const double step = (hi - lo) / kGrid;
-  scan(std::max(lo, best.u_c - step), std::min(hi, best.u_c + step), 40);
-  return best;
-}
-
-PowerLawTransition fit_power_law_transition(const std::vector<double>& i,
-                                            const std::vector<double>& z, int bootstrap,
-                                            std::uint64_t seed) {
-  PowerLawTransition t;
-  std::vector<double> u, v;
-  for (std::size_t k = 0; k < std::min(i.size(), z.size()); ++k) {
-    if (i[k] > 0.0 && z[k] > 0.0) {
-      u.push_back(std::log(i[k]));
-      v.push_back(std::log(z[k]));
-    }
-  }
-  const TwoSegmentFit f = fit_two_segment(u, v);
-  if (!f.ok) return t;
-  t.ok = true;
-  t.i_c = std::exp(f.u_c);
-  t.a_lo = -f.slope_lo;
-  t.a_hi = -f.slope_hi;
-  t.z_c = std::exp(f.level);
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, u.size() - 1);
-  std::vector<double> bi, blo, bhi, bu(u.size()), bv(v.size());
-  for (int b = 0; b < bootstrap; ++b) {
-    for (std::size_t k = 0; k < u.size(); ++k) {
-      const std::size_t j = pick(rng);
-      bu[k] = u[j];
-      bv[k] = v[j];
-    }
-    const TwoSegmentFit g = fit_two_segment(bu, bv);
-    if (!g.ok) continue;
-    bi.push_back(std::exp(g.u_c));
-    blo.push_back(-g.slope_lo);
-    bhi.push_back(-g.slope_hi);
-  }
-  t.bootstrap_ok = bi.size();
-  if (bi.size() >= 20) {
-    t.i_c_ci = {quantile(bi, 0.025), quantile(bi, 0.975)};
-    t.a_lo_ci = {quantile(blo, 0.025), quantile(blo, 0.975)};
-    t.a_hi_ci = {quantile(bhi, 0.025), quantile(bhi, 0.975)};
-    std::vector<double> lbi(bi.size());
-    for (std::size_t k = 0; k < bi.size(); ++k) lbi[k] = std::log(bi[k]);
-    t.i_c_se = t.i_c * sd(lbi);
-    t.a_lo_se = sd(blo);
-    t.a_hi_se = sd(bhi);
-  } else {
-    t.i_c_ci = {kNan, kNan};
-    t.a_lo_ci = t.a_hi_ci = t.i_c_ci;
-    t.i_c_se = t.a_lo_se = t.a_hi_se = kNan;
-  }
-  t.i_c_samples = std::move(bi);
-  return t;
-}
-
-OriginFit fit_through_origin(const std::vector<double>& x, const std::vector<double>& y) {
-  OriginFit f;
-  const std::size_t n = std::min(x.size(), y.size());
-  f.n = n;
-  if (n < 2) {
-    f.slope = f.slope_err = f.intercept = f.intercept_err = f.r2 = kNan;
-    return f;
-  }
-  const auto en = static_cast<Eigen::Index>(n);
-  Eigen::MatrixXd a1(en, 1), a2(en, 2);
-  Eigen::VectorXd b(en);
-  double my = 0.0;
-  for (Eigen::Index k = 0; k < en; ++k) {
-    a1(k, 0) = x[static_cast<std::size_t>(k)];
-    a2(k, 0) = 1.0;
-    a2(k, 1) = x[static_cast<std::size_t>(k)];
-    b(k) = y[static_cast<std::size_t>(k)];
-    my += b(k);
-  }
-  my /= static_cast<double>(n);
-  const LsqResult r1 = least_squares(a1, b);
-  f.slope = r1.coef(0);
-  f.slope_err = std::sqrt(r1.cov(0, 0));
-  const double sst = (b.array() - my).square().sum();
-  f.r2 = sst > 0.0 ? 1.0 - r1.sse / sst : kNan;
-  const LsqResult r2 = least_squares(a2, b);
-  f.intercept = r2.coef(0);
-  f.intercept_err = r2.dof > 0 ? std::sqrt(r2.cov(0, 0)) : kNan;
-  return f;
-}
-
-BetaFit fit_beta(const std::vector<double>& x, const std::vector<double>& vbar_s) {
-  BetaFit f;
-  std::vector<double> xs, ys;
-  for (std::size_t k = 0; k < std::min(x.size(), vbar_s.size()); ++k) {
-    if (std::isfinite(x[k]) && std::isfinite(vbar_s[k])) {
-      xs.push_back(x[k]);
-      ys.push_back(vbar_s[k]);
-    }
-  }
-  f.n = xs.size();
-  if (f.n < 2) return f;
-  const OriginFit o = fit_through_origin(xs, ys);
-  if (!(o.slope > 0.0)) return f;
-  f.ok = true;
-  f.beta = 1.0 / o.slope;
-  f.beta_err = o.slope_err / (o.slope * o.slope);
-  double sse = 0.0, mean_abs = 0.0;
-  for (std::size_t k = 0; k < f.n; ++k) {
-    const double r = ys[k] - o.slope * xs[k];
-    sse += r * r;
-    mean_abs += std::abs(ys[k]);
-  }
-  mean_abs /= static_cast<double>(f.n);
-  f.rel_scatter = mean_abs > 0.0 ? std::sqrt(sse / static_cast<double>(f.n)) / mean_abs : kNan;
-  return f;
 }
 
 PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y) {
@@ -309,6 +175,58 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
   f.exponent = r.coef(1);
   f.exponent_err = r.dof > 0 ? std::sqrt(r.cov(1, 1)) : kNan;
   return f;
+}
+
+bool Interval::finite() const { return std::isfinite(lo) && std::isfinite(hi) && lo <= hi; }
+
+Interval percentile_interval(std::vector<double> samples, double level) {
+  std::erase_if(samples, [](double v) { return !std::isfinite(v); });
+  if (samples.size() < 20) return {kNan, kNan};
+  const double tail = 0.5 * (1.0 - level);
+  return {quantile(samples, tail), quantile(std::move(samples), 1.0 - tail)};
+}
+
+std::vector<double> distinct_levels(const std::vector<double>& x, const std::vector<double>& err,
+                                    double rel_tol) {
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] > 0.0) || !std::isfinite(x[i])) continue;
+    const double e = i < err.size() && std::isfinite(err[i]) ? err[i] : 0.0;
+    pts.emplace_back(x[i], e);
+  }
+  std::sort(pts.begin(), pts.end());
+  std::vector<double> levels;
+  std::size_t first = 0;
+  double log_sum = 0.0;
+  // Neighbours join a group when they agree; the group's first value caps
+  // its width (twice the tolerance, or the errors), so a dense sweep cannot
+  // chain into one level.
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i > first) {
+      const auto& [v, e] = pts[i];
+      const auto& [vp, ep] = pts[i - 1];
+      const bool agree = std::abs(std::log(v / vp)) <= rel_tol || std::abs(v - vp) <= std::hypot(e, ep);
+      const auto& [v0, e0] = pts[first];
+      const bool near_first = std::log(v / v0) <= 2.0 * rel_tol || std::abs(v - v0) <= std::hypot(e, e0);
+      if (!agree || !near_first) {
+        levels.push_back(std::exp(log_sum / static_cast<double>(i - first)));
+        first = i;
+        log_sum = 0.0;
+      }
+    }
+    log_sum += std::log(pts[i].first);
+  }
+  if (!pts.empty()) levels.push_back(std::exp(log_sum / static_cast<double>(pts.size() - first)));
+  return levels;
+}
+
+SideCounts count_sides(const std::vector<double>& levels, double at) {
+  SideCounts c;
+  for (double v : levels) {
+    if (v < at) ++c.below;
+    else if (v > at) ++c.above;
+  }
+  return c;
 }
 
 }  // namespace dembench::validation

@@ -64,6 +64,15 @@ std::map<std::string, std::string> draw_figures(const ReportOptions& opt,
   return figures;
 }
 
+// Stated on the page and in the summary: how a verdict is reached.
+constexpr const char* kVerdictRule =
+    "Each check compares the 95 % interval of what it measures (value ± 1.96 standard errors, "
+    "or the percentile bootstrap where the estimator is nonlinear) with its criterion's "
+    "accepted range: pass when the whole interval lies inside, fail when it lies wholly "
+    "outside, inconclusive otherwise or when the data are too few (the reason is given). Only "
+    "healthy runs enter a claim. The criteria (criteria.toml, listed at the end) were fixed "
+    "before any run and are never tuned to results.";
+
 constexpr const char* kPageHead = R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>dembench report</title>
 <style>
@@ -71,7 +80,7 @@ body{font-family:sans-serif;margin:2em;max-width:1400px;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1.5em 0;font-size:0.85em}
 th,td{border:1px solid #bbb;padding:3px 6px;text-align:left;vertical-align:top}
 th{background:#eee}
-td.pass{background:#c8efc8}td.fail{background:#f4c0c0}td.skip{background:#eee;color:#666}
+td.pass{background:#c8efc8}td.fail{background:#f4c0c0}td.inconclusive{background:#fbe7a6}
 .fig{display:inline-block;margin:0.5em;max-width:660px;vertical-align:top}
 .fig img{width:640px;border:1px solid #ccc}
 .fig.wide{max-width:1320px}.fig.wide img{width:1300px}
@@ -102,6 +111,31 @@ constexpr const char* kPageTail = R"(<script>
 </script>
 </body></html>
 )";
+
+// The totals, and how they were reached.
+std::string summary_html(const ReportOutcome& res) {
+  return fmt::format(
+      "<p><b>{} passed, {} failed, {} inconclusive</b>; {} of {} run(s) excluded as unhealthy or "
+      "not judged (<a href=\"#excluded-runs\">list</a>). {}</p>\n<p>{}</p>\n",
+      res.passed, res.failed, res.inconclusive, res.excluded, res.runs,
+      res.failed > 0 ? "Some of the paper's claims were not reproduced: see the failed rows (a "
+                       "finding, not an error of the suite)."
+                     : "",
+      html_escape(kVerdictRule));
+}
+
+std::string checks_html(const SuiteResult& suite) {
+  std::ostringstream h;
+  h << "<h2>Checks of the paper's claims, per engine</h2>\n";
+  for (const auto& ea : suite.engines) {
+    h << fmt::format("<h3>{} ({} healthy run(s) used, {} excluded)</h3>\n", html_escape(ea.engine),
+                     ea.runs.size(), ea.excluded.size());
+    std::vector<const CheckResult*> cs;
+    for (const auto& c : ea.checks) cs.push_back(&c);
+    h << check_rows(cs, false);
+  }
+  return h.str();
+}
 
 }  // namespace
 
@@ -147,8 +181,9 @@ ReportOutcome write_report(const ReportOptions& opt) {
   for (const auto* c : suite.all_checks()) {
     if (c->status == CheckStatus::pass) ++res.passed;
     else if (c->status == CheckStatus::fail) ++res.failed;
-    else ++res.skipped;
+    else ++res.inconclusive;
   }
+  res.excluded = suite.excluded().size();
   res.html = opt.html.empty() ? opt.dir / "report.html" : opt.html;
   res.markdown = opt.markdown.empty() ? fs::path(res.html).replace_extension(".md") : opt.markdown;
 
@@ -164,19 +199,8 @@ ReportOutcome write_report(const ReportOptions& opt) {
                    "<code>{}</code>.</p>\n",
                    utc_now(), runs.size(), html_escape(opt.dir.string()),
                    html_escape(crit_path.string()));
-  h << fmt::format("<p><b>{} passed, {} failed, {} skipped.</b> {}</p>\n", res.passed, res.failed,
-                   res.skipped,
-                   res.failed > 0 ? "Some of the paper's claims were not reproduced: see the "
-                                    "failed rows (a finding, not an error of the suite)."
-                                  : "");
-
-  h << "<h2>Checks of the paper's claims, per engine</h2>\n";
-  for (const auto& ea : suite.engines) {
-    h << "<h3>" << html_escape(ea.engine) << " (" << ea.runs.size() << " runs)</h3>\n";
-    std::vector<const CheckResult*> cs;
-    for (const auto& c : ea.checks) cs.push_back(&c);
-    h << check_rows(cs, false);
-  }
+  h << summary_html(res) << checks_html(suite);
+  h << excluded_html(suite);
 
   h << "<h2>Figures</h2>\n";
   if (!figure_note.empty()) h << "<p class=note>" << html_escape(figure_note) << "</p>\n";
@@ -199,10 +223,12 @@ ReportOutcome write_report(const ReportOptions& opt) {
   // Markdown summary for CI logs.
   std::ostringstream md;
   md << "# dembench report\n\n"
-     << fmt::format("{} run(s) from `{}`: **{} passed, {} failed, {} skipped**. Full report: `{}`\n\n",
-                    runs.size(), opt.dir.string(), res.passed, res.failed, res.skipped,
-                    res.html.string())
-     << checks_markdown(suite) << rigidity_markdown(rigidity);
+     << fmt::format("{} run(s) from `{}`: **{} passed, {} failed, {} inconclusive**; {} run(s) "
+                    "excluded. Full report: `{}`\n\n",
+                    runs.size(), opt.dir.string(), res.passed, res.failed, res.inconclusive,
+                    res.excluded, res.html.string())
+     << kVerdictRule << "\n\n"
+     << checks_markdown(suite) << excluded_markdown(suite) << rigidity_markdown(rigidity);
   res.markdown_text = md.str();
   write_text_atomically(res.markdown, res.markdown_text);
   return res;

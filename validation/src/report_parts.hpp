@@ -40,8 +40,13 @@ std::string figure_html(const std::string& name, const std::string& base64_png);
 std::string fmt_value(double v, double u);  // "v ± u", "—" when not finite
 const char* status_class(CheckStatus s);
 std::string md_cell(const std::string& s);
+std::string interval_text(const CheckResult& c);  // "[lo, hi]", "—" when none
+std::string accepted_text(const CheckResult& c);
 std::string check_rows(const std::vector<const CheckResult*>& checks, bool show_engine);
 std::string checks_markdown(const SuiteResult& suite);
+// The runs left out of every claim (engine, case, reasons); a note when none.
+std::string excluded_html(const SuiteResult& suite);
+std::string excluded_markdown(const SuiteResult& suite);
 std::string agreement_section(const SuiteResult& suite, const Criteria& criteria);
 std::string runs_table(const std::vector<Observables>& runs);
 std::string bench_table(const std::filesystem::path& file);

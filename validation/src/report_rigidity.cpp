@@ -20,7 +20,7 @@ constexpr Column kColumns[] = {
     {"a below I_c", "transition_exponent_low"},
     {"a above I_c", "transition_exponent_high"},
     {"φ(I_c)", "phi_at_breakpoint"},
-    {"I_sat (μ_eff)", "mu_saturation"},
+    {"dμ_eff/d ln I above I_c", "mu_saturation"},
     {"β (Eq. 9)", "beta"},
 };
 
@@ -30,16 +30,17 @@ std::string scales_text(const RigidityGroup& g) {
   return s.empty() ? "—" : s;
 }
 
-// The measured value, or "—" with the reason when the check was skipped.
+// The measured value ("—" when none) with its 95 % interval.
 std::string cell_text(const CheckResult* c) {
-  if (c == nullptr || c->status == CheckStatus::skipped) return "—";
-  return fmt_value(c->value, c->uncertainty);
+  if (c == nullptr) return "—";
+  const std::string ci = interval_text(*c);
+  return fmt_value(c->value, c->uncertainty) + (ci == "—" ? "" : " " + ci);
 }
 
 std::string cell_note(const CheckResult* c) {
   if (c == nullptr) return "not computed";
-  if (c->status == CheckStatus::skipped) return "skipped: " + c->detail;
-  return c->criterion + (c->detail.empty() ? "" : "; " + c->detail);
+  return std::string(to_string(c->status)) + ": " + c->criterion +
+         (c->detail.empty() ? "" : "; " + c->detail);
 }
 
 std::string plateau_text(const RigidityGroup& g) {
@@ -58,9 +59,9 @@ std::string rigidity_html(const RigidityAnalysis& rigidity,
            "<p>Runs grouped per engine by their rigidity κ = (Y*/P)^(2/3) ({} distinct values; "
            "Y* is divided by the case's stiffness scale). Each group is analysed by the same "
            "checks and fits as the engine's whole set; a cell's colour is that check's verdict "
-           "at this κ, shown for orientation and not counted in the totals above. Values are "
-           "± one standard error (bootstrap for I_c and I_sat); hover a cell for the "
-           "criterion or the reason it was skipped.</p>\n",
+           "at this κ (green pass, red fail, amber inconclusive), shown for orientation and not "
+           "counted in the totals above. Values are ± one standard error with the 95 % "
+           "interval the verdict reads; hover a cell for the criterion and the reason.</p>\n",
            rigidity.distinct_kappa);
   if (rigidity.runs_without_kappa > 0)
     h << fmt::format("<p class=note>{} run(s) record no κ (observables written before κ was "
@@ -76,7 +77,7 @@ std::string rigidity_html(const RigidityAnalysis& rigidity,
         << html_escape(scales_text(g)) << "</td><td>" << g.analysis.runs.size() << "</td>";
       for (const auto& col : kColumns) {
         const CheckResult* c = g.analysis.check(col.check_id);
-        h << "<td class=" << status_class(c == nullptr ? CheckStatus::skipped : c->status)
+        h << "<td class=" << status_class(c == nullptr ? CheckStatus::inconclusive : c->status)
           << " title=\"" << html_escape(cell_note(c)) << "\">" << html_escape(cell_text(c))
           << "</td>";
       }
@@ -112,7 +113,7 @@ std::string rigidity_markdown(const RigidityAnalysis& rigidity) {
       for (const auto& col : kColumns) {
         const CheckResult* c = g.analysis.check(col.check_id);
         md << ' ' << md_cell(cell_text(c));
-        if (c != nullptr && c->status != CheckStatus::skipped) md << " (" << to_string(c->status) << ')';
+        if (c != nullptr) md << " (" << to_string(c->status) << ')';
         md << " |";
       }
       md << ' ' << plateau_text(g) << " |\n";

@@ -31,26 +31,38 @@ json run_json(const Observables& o) {
           {"kappa", num(o.run.rigidity_kappa)},
           {"stiffness_scale", num(o.run.stiffness_scale)},
           {"constant_volume", o.run.constant_volume},
-          {"full_gravity", o.run.full_gravity}};
+          {"full_gravity", o.run.full_gravity},
+          {"gravity_mode", o.run.gravity_mode}};
 }
 
-json transition_json(const PowerLawTransition& z) {
+json transition_json(const EngineAnalysis& ea) {
+  const PowerLawTransition& z = ea.z_fit;
   return {{"ok", z.ok},           {"i_c", num(z.i_c)},   {"i_c_se", num(z.i_c_se)},
-          {"a_lo", num(z.a_lo)},  {"a_hi", num(z.a_hi)}, {"z_c", num(z.z_c)}};
+          {"a_lo", num(z.a_lo)},  {"a_hi", num(z.a_hi)}, {"z_c", num(z.z_c)},
+          {"located", ea.z_located}};
 }
 
-// The saturation point's uncertainty is the check's bootstrap (checks.cpp),
-// not a field of the fit, so it is read from the check.
+// μ_eff's two-segment line is broken at the I_c the check used (the z fit's,
+// or the paper's when z located none); "i_sat" is that break.
 json mu_fit_json(const EngineAnalysis& ea) {
   const auto& m = ea.mu_fit;
-  const CheckResult* c = ea.check("mu_saturation");
-  const bool measured = c != nullptr && c->status != CheckStatus::skipped;
   return {{"ok", m.ok},
           {"i_sat", num(m.ok ? std::exp(m.u_c) : NAN)},
-          {"i_sat_err", num(measured ? c->uncertainty : NAN)},
+          {"i_sat_err", num(ea.z_located ? ea.z_fit.i_c_se : NAN)},
           {"level", num(m.level)},
           {"slope_lo", num(m.slope_lo)},
           {"slope_hi", num(m.slope_hi)}};
+}
+
+// Each check's verdict and interval by criterion id (first of its id), so
+// the figures can say what the fits they draw were judged to show.
+json verdicts_json(const EngineAnalysis& ea) {
+  json out = json::object();
+  for (const auto& c : ea.checks) {
+    if (out.contains(c.id)) continue;
+    out[c.id] = {{"status", to_string(c.status)}, {"ci_lo", num(c.ci_lo)}, {"ci_hi", num(c.ci_hi)}};
+  }
+  return out;
 }
 
 json beta_json(const BetaFit& b) {
@@ -68,7 +80,7 @@ json rigidity_json(const std::vector<Observables>& runs, const RigidityAnalysis&
       groups.push_back({{"kappa", num(g.kappa)},
                         {"stiffness_scales", g.stiffness_scales},
                         {"runs", rs},
-                        {"transition", transition_json(ea.z_fit)},
+                        {"transition", transition_json(ea)},
                         {"mu_fit", mu_fit_json(ea)},
                         {"phi_at_ic", num(ea.phi_at_ic)},
                         {"phi_at_ic_err", num(ea.phi_at_ic_err)},
@@ -90,13 +102,17 @@ json series_json(const std::vector<Observables>& runs, const SuiteResult& suite,
     json rs = json::array();
     for (auto i : ea.runs) rs.push_back(run_json(runs[i]));
     e["runs"] = rs;
-    e["transition"] = transition_json(ea.z_fit);
+    json ex = json::array();
+    for (const auto& x : ea.excluded) ex.push_back(run_json(runs.at(x.run)));
+    e["excluded"] = ex;  // drawn apart: they entered no claim
+    e["verdicts"] = verdicts_json(ea);
+    e["transition"] = transition_json(ea);
     e["mu_fit"] = mu_fit_json(ea);
     e["beta"] = beta_json(ea.beta);
     json fixed = json::array();
     for (const auto& f : ea.fixed) {
       json jf = {{"I", f.inertia}, {"rho", f.rho}, {"x", f.x}, {"y", f.y}, {"y_err", f.y_err},
-                 {"ok", f.rho.size() >= 2}, {"slope", num(f.line.slope)},
+                 {"ok", f.rho.size() >= 3}, {"slope", num(f.line.slope)},
                  {"trad_ok", f.traditional.ok}, {"trad_n", num(f.traditional.exponent)},
                  {"trad_c", num(f.traditional.prefactor)}};
       fixed.push_back(jf);

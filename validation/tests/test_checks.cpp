@@ -1,3 +1,6 @@
+// The checks as a whole: the criteria file, a campaign built to obey the
+// paper passes everything, too little data is inconclusive (never a
+// failure), unhealthy runs enter no claim, and engines are compared.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,17 +13,17 @@
 #include "synthetic_campaign.hpp"
 
 namespace dv = dembench::validation;
+using dv::testing::find_check;
 
 namespace {
 
-const dv::CheckResult* find(const dv::EngineAnalysis& e, const std::string& id,
-                            const std::string& scope = {}) {
-  for (const auto& c : e.checks)
-    if (c.id == id && (scope.empty() || c.scope == scope)) return &c;
-  return nullptr;
-}
-
 dv::Criteria criteria() { return dv::testing::fast_criteria(); }
+
+std::string describe(const dv::CheckResult& c) {
+  return c.id + " " + c.scope + " value " + std::to_string(c.value) + " ± " +
+         std::to_string(c.uncertainty) + " [" + std::to_string(c.ci_lo) + ", " +
+         std::to_string(c.ci_hi) + "] (" + c.criterion + ") " + c.detail;
+}
 
 }  // namespace
 
@@ -32,8 +35,11 @@ TEST(Checks, CriteriaFileNamesWhatEachCriterionReproduces) {
                          "phi_at_breakpoint", "beta", "agreement"}) {
     ASSERT_TRUE(c.items.count(id)) << id;
     EXPECT_FALSE(c.at(id).reproduces.empty()) << id;
+    EXPECT_FALSE(c.at(id).measure.empty()) << id;
   }
   EXPECT_EQ(c.at("density_linear").number_lists.at("target_inertia").size(), 4U);
+  EXPECT_EQ(c.at("density_linear").number("min_densities"), 3.0);
+  EXPECT_EQ(c.at("transition_breakpoint").number("min_distinct_per_side"), 4.0);
   EXPECT_THROW(dv::parse_criteria("[x]\nmax = 1\n", "inline"), dembench::Error);
 }
 
@@ -42,37 +48,93 @@ TEST(Checks, PaperLikeCampaignReproducesEveryClaim) {
   const auto r = dv::run_checks(runs, criteria());
   ASSERT_EQ(r.engines.size(), 1U);
   const auto& e = r.engines[0];
-  for (const auto& c : e.checks)
-    EXPECT_EQ(c.status, dv::CheckStatus::pass)
-        << c.id << " " << c.scope << " value " << c.value << " ± " << c.uncertainty << " ("
-        << c.criterion << ") " << c.detail;
+  EXPECT_EQ(e.runs.size(), runs.size());
+  EXPECT_TRUE(e.excluded.empty());
+  for (const auto& c : e.checks) {
+    EXPECT_EQ(c.status, dv::CheckStatus::pass) << describe(c);
+    // A pass means the whole interval lies inside the accepted range.
+    EXPECT_GE(c.ci_lo, c.accept_lo) << describe(c);
+    EXPECT_LE(c.ci_hi, c.accept_hi) << describe(c);
+  }
+  EXPECT_TRUE(e.z_located);
   EXPECT_NEAR(e.z_fit.i_c, 0.5, 0.05);
   EXPECT_NEAR(e.beta.beta, 1.0, 3 * e.beta.beta_err + 0.01);
   EXPECT_EQ(e.fixed.size(), 4U);
   EXPECT_FALSE(r.any_failed());
 }
 
+// Not one lucky seed: every claim of a law-abiding campaign passes for
+// other noise realisations too (a true value well inside its range).
+TEST(Checks, PaperLikeCampaignPassesForOtherSeeds) {
+  for (std::uint64_t seed = 100; seed < 108; ++seed) {
+    const auto runs = dv::testing::paper_like_campaign("synthetic", 1.0, false, seed);
+    const auto r = dv::run_checks(runs, criteria());
+    for (const auto& c : r.engines.at(0).checks)
+      EXPECT_EQ(c.status, dv::CheckStatus::pass) << "seed " << seed << ": " << describe(c);
+  }
+}
+
 TEST(Checks, WrongBetaAndGammaBarScalingAreFindings) {
-  // vbar_s proportional to gamma-bar alone: I does not collapse better.
-  auto runs = dv::testing::paper_like_campaign("synthetic", 2.5, true, 2);
+  // vbar_s a function of gamma-bar alone: I does not collapse better. Below
+  // I_c, where vbar_s still grows with the shear rate, the pressures' spread
+  // in gamma-bar at one I shows.
+  dv::testing::PaperLaw law;
+  law.beta = 2.5;
+  law.i_max = 0.45;
+  law.levels = 8;
+  auto runs = dv::testing::paper_like_campaign("synthetic", law, true, 2);
   const auto r = dv::run_checks(runs, criteria());
   const auto& e = r.engines[0];
-  const auto* beta = find(e, "beta");
+  const auto* beta = find_check(e, "beta");
   ASSERT_NE(beta, nullptr);
-  EXPECT_EQ(beta->status, dv::CheckStatus::fail);
-  const auto* col = find(e, "i_collapse");
+  EXPECT_EQ(beta->status, dv::CheckStatus::fail) << describe(*beta);
+  const auto* col = find_check(e, "i_collapse");
   ASSERT_NE(col, nullptr);
-  EXPECT_EQ(col->status, dv::CheckStatus::fail) << col->value;
+  EXPECT_EQ(col->status, dv::CheckStatus::fail) << describe(*col);
   EXPECT_TRUE(r.any_failed());
 }
 
-TEST(Checks, TooFewRunsAreSkippedNotFailed) {
+TEST(Checks, TooFewRunsAreInconclusiveNotFailed) {
   auto runs = dv::testing::paper_like_campaign("synthetic", 1.0, false, 3);
   runs.resize(2);  // below every criterion's minimum (beta needs 3)
   const auto r = dv::run_checks(runs, criteria());
-  for (const auto& c : r.engines[0].checks)
-    EXPECT_EQ(c.status, dv::CheckStatus::skipped) << c.id << " " << c.scope;
+  for (const auto& c : r.engines[0].checks) {
+    EXPECT_EQ(c.status, dv::CheckStatus::inconclusive) << describe(c);
+    EXPECT_FALSE(c.detail.empty()) << c.id << " must say why";
+  }
   EXPECT_FALSE(r.any_failed());
+}
+
+// A wild outlier marked unhealthy is left out of every claim: the verdicts
+// are those of the campaign without it, and it is listed with its reason.
+TEST(Checks, UnhealthyRunIsExcludedFromEveryClaim) {
+  auto runs = dv::testing::paper_like_campaign("synthetic", 1.0, false, 6);
+  const auto clean = dv::run_checks(runs, criteria());
+  auto& bad = runs[40];
+  for (const char* k : {dv::obs::segregation_velocity_dimless, dv::obs::mu_eff})
+    bad.values[k].value *= 5.0;
+  bad.values[dv::obs::packing_fraction].value = 0.2;
+  dv::testing::mark_unhealthy(bad, "The top wall pressure 55 Pa is 29 % below the set 78 Pa.");
+  runs[41].health.judged = false;  // not judged: excluded too
+  const auto r = dv::run_checks(runs, criteria());
+  const auto& e = r.engines[0];
+  ASSERT_EQ(e.excluded.size(), 2U);
+  EXPECT_EQ(e.runs.size(), runs.size() - 2);
+  EXPECT_EQ(e.excluded[0].case_name, bad.run.case_name);
+  EXPECT_EQ(e.excluded[0].run, 40U);
+  EXPECT_NE(e.excluded[0].reasons.at(0).find("top wall pressure"), std::string::npos);
+  EXPECT_EQ(e.excluded[1].reasons.at(0), "health not judged");
+  ASSERT_EQ(r.excluded().size(), 2U);
+  const auto& c0 = clean.engines[0].checks;
+  ASSERT_EQ(e.checks.size(), c0.size());
+  for (std::size_t k = 0; k < c0.size(); ++k)
+    EXPECT_EQ(e.checks[k].status, c0[k].status) << describe(e.checks[k]);
+  // The same outlier left in moves beta far more than dropping two runs does.
+  runs[40].health.healthy = true;
+  runs[41].health.judged = true;
+  const auto with = dv::run_checks(runs, criteria());
+  EXPECT_GT(std::abs(with.engines[0].beta.beta - clean.engines[0].beta.beta),
+            10.0 * std::abs(e.beta.beta - clean.engines[0].beta.beta));
 }
 
 TEST(Checks, CrossEngineAgreementFlagsTheShiftedObservable) {
@@ -103,9 +165,24 @@ TEST(Checks, CrossEngineAgreementFlagsTheShiftedObservable) {
   EXPECT_EQ(r.agreement.size(), a.size() / 2 * 7);
 }
 
+TEST(Checks, AgreementWithoutSharedHealthyCasesIsInconclusive) {
+  auto a = dv::testing::paper_like_campaign("alpha", 1.0, false, 7);
+  a.resize(3);
+  auto b = a;
+  for (auto& o : b) {
+    o.run.engine = "beta";
+    dv::testing::mark_unhealthy(o, "The gap still drifts.");
+  }
+  a.insert(a.end(), b.begin(), b.end());
+  const auto r = dv::run_checks(a, criteria());
+  ASSERT_FALSE(r.agreement_checks.empty());
+  for (const auto& c : r.agreement_checks) EXPECT_EQ(c.status, dv::CheckStatus::inconclusive);
+  EXPECT_TRUE(r.agreement.empty());
+}
+
 // Intruders that rise (v̄_s < 0, as the steel cases of the quick campaign
-// gave): the density checks still fail, with a non-negative uncertainty and
-// no made-up exponent.
+// gave): the traditional power law is refuted (no made-up exponent), and
+// the uncertainties stay non-negative.
 TEST(Checks, RisingIntrudersGiveNoPowerLawAndPositiveUncertainties) {
   auto runs = dv::testing::paper_like_campaign("synthetic", 1.0, false, 5);
   for (auto& o : runs)
@@ -120,11 +197,16 @@ TEST(Checks, RisingIntrudersGiveNoPowerLawAndPositiveUncertainties) {
     if (c.id == "density_linear" && std::isfinite(c.uncertainty)) {
       EXPECT_GE(c.uncertainty, 0.0) << c.scope;
     }
-    if (c.id != "traditional_exponent" || c.status == dv::CheckStatus::skipped) continue;
+    if (c.id != "traditional_exponent") continue;
     ++seen;
-    EXPECT_EQ(c.status, dv::CheckStatus::fail) << c.scope;
+    EXPECT_EQ(c.status, dv::CheckStatus::fail) << describe(c);
     EXPECT_FALSE(std::isfinite(c.value)) << c.scope << " " << c.value;
     EXPECT_NE(c.detail.find("no power law"), std::string::npos) << c.detail;
   }
   EXPECT_GT(seen, 0);
+  // No intruder sinks: beta has nothing to fit.
+  const auto* beta = find_check(e, "beta");
+  ASSERT_NE(beta, nullptr);
+  EXPECT_EQ(beta->status, dv::CheckStatus::inconclusive);
+  EXPECT_NE(beta->detail.find("0 of"), std::string::npos) << beta->detail;
 }

@@ -96,3 +96,77 @@ TEST(Fits, PowerLawAndOriginLine) {
   EXPECT_NEAR(o.intercept, 0.0, 1e-12);
   EXPECT_NEAR(o.r2, 1.0, 1e-12);
 }
+
+TEST(Fits, DistinctLevelsGroupWithinToleranceOrUncertainty) {
+  // 5 % in ln I, against the group's first value.
+  const auto lv = dv::distinct_levels({0.1, 0.102, 0.104, 0.2, 0.209, 0.5}, {}, 0.05);
+  ASSERT_EQ(lv.size(), 3U);
+  EXPECT_NEAR(lv[0], 0.102, 1e-3);
+  // A dense sweep does not chain into one level.
+  std::vector<double> dense;
+  for (int k = 0; k < 10; ++k) dense.push_back(0.1 * std::pow(1.04, k));
+  EXPECT_GE(dv::distinct_levels(dense, {}, 0.05).size(), 4U);
+  // Values that agree within their uncertainty are one level.
+  EXPECT_EQ(dv::distinct_levels({1.0, 1.2}, {0.15, 0.15}, 0.05).size(), 1U);
+  EXPECT_EQ(dv::distinct_levels({1.0, 1.2}, {0.01, 0.01}, 0.05).size(), 2U);
+  const auto sides = dv::count_sides({0.1, 0.2, 0.5, 1.0}, 0.3);
+  EXPECT_EQ(sides.below, 2U);
+  EXPECT_EQ(sides.above, 2U);
+}
+
+TEST(Fits, OriginLineTestsItsForm) {
+  std::vector<double> x{0.7, 1.15, 2.04}, lin, curved, err{0.01, 0.01, 0.01};
+  for (double v : x) {
+    lin.push_back(0.3 * v);
+    curved.push_back(0.3 * v + 0.3 * v * v);
+  }
+  const auto a = dv::fit_through_origin(x, lin, err);
+  EXPECT_NEAR(a.slope, 0.3, 1e-12);
+  EXPECT_NEAR(a.curvature, 0.0, 1e-9);
+  EXPECT_NEAR(a.intercept, 0.0, 1e-9);
+  EXPECT_GT(a.slope_err, 0.0);  // exact fit: the stated errors alone
+  const auto b = dv::fit_through_origin(x, curved, err);
+  EXPECT_NEAR(b.curvature, 2.04, 1e-6);  // q x_max / s
+  EXPECT_GT(b.curvature - 1.96 * b.curvature_err, 0.5);
+  // Two points determine a line: its intercept error is not known.
+  EXPECT_TRUE(std::isnan(dv::fit_through_origin({1.0, 2.0}, {1.0, 2.5}).intercept_err));
+}
+
+TEST(Fits, WeightedBetaUsesBothErrors) {
+  std::vector<double> x, y, ex, ey;
+  for (int k = 1; k <= 6; ++k) {
+    x.push_back(0.01 * k);
+    y.push_back(0.01 * k / 1.25);
+    ex.push_back(0.001 * k);
+    ey.push_back(0.0005 * k);
+  }
+  const auto f = dv::fit_beta(x, y, ex, ey);
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.beta, 1.25, 1e-9);
+  EXPECT_TRUE(f.beta_ci.contains(1.25));
+  // x errors of 10 % dominate: the interval is wider than the y errors alone give.
+  const auto g = dv::fit_beta(x, y, {}, ey);
+  EXPECT_GT(f.beta_ci.hi - f.beta_ci.lo, g.beta_ci.hi - g.beta_ci.lo);
+}
+
+TEST(Fits, FixedBreakTwoSegment) {
+  std::vector<double> u, v;
+  for (int k = 0; k < 11; ++k) {
+    u.push_back(-1.0 + 0.2 * k);
+    v.push_back(u.back() < 0.0 ? 0.5 * u.back() : 0.0);
+  }
+  const auto f = dv::fit_two_segment_at(u, v, 0.0);
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.slope_lo, 0.5, 1e-9);
+  EXPECT_NEAR(f.slope_hi, 0.0, 1e-9);
+  EXPECT_FALSE(dv::fit_two_segment_at(u, v, 0.95).ok);  // one point above
+}
+
+TEST(Fits, PercentileIntervalNeedsEnoughSamples) {
+  std::vector<double> s;
+  for (int k = 0; k <= 100; ++k) s.push_back(k);
+  const auto ci = dv::percentile_interval(s);
+  EXPECT_NEAR(ci.lo, 2.5, 1e-9);
+  EXPECT_NEAR(ci.hi, 97.5, 1e-9);
+  EXPECT_FALSE(dv::percentile_interval({1.0, 2.0, 3.0}).finite());
+}

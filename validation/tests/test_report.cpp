@@ -104,10 +104,11 @@ TEST(Report, Base64MatchesKnownEncodings) {
 
 TEST(Report, FindsEveryObservablesFileAndFlagsDisagreement) {
   const fs::path dir = make_campaign_dir("report_noplot", true);
-  EXPECT_EQ(dv::find_observables(dir).size(), 144U);
+  EXPECT_EQ(dv::find_observables(dir).size(), 216U);
   const dv::ReportOptions opt = options_for(dir, false);
   const auto r = dv::write_report(opt);
-  EXPECT_EQ(r.runs, 144U);
+  EXPECT_EQ(r.runs, 216U);
+  EXPECT_EQ(r.excluded, 0U);
   EXPECT_TRUE(r.claims_failed());  // the shear-rate disagreement
   const std::string html = slurp(r.html);
   EXPECT_NE(html.find("<th>alpha vs beta</th>"), std::string::npos);
@@ -116,6 +117,37 @@ TEST(Report, FindsEveryObservablesFileAndFlagsDisagreement) {
   EXPECT_NE(html.find("particle_steps_per_s"), std::string::npos);
   EXPECT_TRUE(fs::exists(r.markdown));
   EXPECT_NE(r.markdown_text.find("| fail |"), std::string::npos);
+}
+
+// The three verdicts, their intervals and reasons, and the excluded runs
+// with their reasons, on the page and in the summary.
+TEST(Report, ShowsIntervalsInconclusiveReasonsAndExcludedRuns) {
+  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" /
+                       ("report_excluded_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  dv::testing::PaperLaw law;
+  law.levels = 3;  // the breakpoint cannot be located: inconclusive
+  auto runs = dv::testing::paper_like_campaign("alpha", law, false, 81);
+  runs[4].values[dv::obs::segregation_velocity_dimless].value *= 40.0;
+  dv::testing::mark_unhealthy(runs[4], "The top wall pressure 55 Pa is 29 % below the set 78 Pa.");
+  for (const auto& o : runs) dv::write_observables(dir / o.run.case_name / "alpha" / "obs.json", o);
+  const auto r = dv::write_report(options_for(dir, false));
+  EXPECT_EQ(r.excluded, 1U);
+  EXPECT_GT(r.inconclusive, 0U);
+  const std::string html = slurp(r.html);
+  EXPECT_NE(html.find("<h2 id=excluded-runs>Excluded runs</h2>"), std::string::npos);
+  const std::string excluded = html.substr(html.find("id=excluded-runs"));
+  EXPECT_NE(excluded.find(">" + runs[4].run.case_name + "</td><td>The top wall pressure 55 Pa"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td class=inconclusive>inconclusive</td>"), std::string::npos);
+  EXPECT_NE(html.find("4 needed on each side"), std::string::npos);
+  EXPECT_NE(html.find("<th>95 % interval</th>"), std::string::npos);
+  EXPECT_NE(html.find("fixed before any run and are never tuned to results"), std::string::npos);
+  EXPECT_NE(html.find("td.inconclusive{"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("## Excluded runs"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| alpha | " + runs[4].run.case_name + " | The top wall"),
+            std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| inconclusive |"), std::string::npos);
 }
 
 TEST(Report, EmptyFolderIsASuiteError) {
@@ -209,22 +241,22 @@ TEST(Report, ShowsRigiditySeriesForSeveralKappas) {
   const fs::path dir = make_kappa_dir("report_kappa", {kStiff, kSoft});
   const dv::ReportOptions opt = options_for(dir, false);
   const auto r = dv::write_report(opt);
-  EXPECT_EQ(r.runs, 144U);
+  EXPECT_EQ(r.runs, 216U);
   const std::string html = slurp(r.html);
   ASSERT_EQ(count(html, "<h2 id=rigidity-series>Rigidity series</h2>"), 1U);
   const std::string section = html.substr(html.find("id=rigidity-series"));
-  EXPECT_NE(section.find("<tr><td>1840</td><td>290</td><td>72</td>"), std::string::npos);
-  EXPECT_NE(section.find("<tr><td>8540</td><td>29</td><td>72</td>"), std::string::npos);
+  EXPECT_NE(section.find("<tr><td>1840</td><td>290</td><td>108</td>"), std::string::npos);
+  EXPECT_NE(section.find("<tr><td>8540</td><td>29</td><td>108</td>"), std::string::npos);
   EXPECT_NE(section.find("<th>I_c (z breakpoint)</th>"), std::string::npos);
   EXPECT_NE(section.find("<th>β (Eq. 9)</th>"), std::string::npos);
   EXPECT_EQ(html.find("id=\"rigidity\""), std::string::npos);  // no figures requested
   EXPECT_NE(r.markdown_text.find("## Rigidity series"), std::string::npos);
-  EXPECT_NE(r.markdown_text.find("| 1840 | 290 | 72 |"), std::string::npos);
-  EXPECT_NE(r.markdown_text.find("| 8540 | 29 | 72 |"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| 1840 | 290 | 108 |"), std::string::npos);
+  EXPECT_NE(r.markdown_text.find("| 8540 | 29 | 108 |"), std::string::npos);
   // Totals count each claim once per engine: one engine, as many rows as the
   // check table (the rows before the rigidity section).
   const std::string checks_md = r.markdown_text.substr(0, r.markdown_text.find("## Rigidity series"));
-  EXPECT_EQ(count(checks_md, "\n| alpha |"), r.passed + r.failed + r.skipped);
+  EXPECT_EQ(count(checks_md, "\n| alpha |"), r.passed + r.failed + r.inconclusive);
 }
 
 TEST(Report, OneKappaHasNoRigiditySection) {

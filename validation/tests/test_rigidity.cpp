@@ -33,7 +33,7 @@ void expect_recovers(const dv::RigidityGroup& g, const dv::testing::PaperLaw& la
   EXPECT_NEAR(g.kappa, law.kappa, 1e-9 * law.kappa);
   ASSERT_EQ(g.stiffness_scales.size(), 1U);
   EXPECT_EQ(g.stiffness_scales.front(), law.stiffness_scale);
-  EXPECT_EQ(g.analysis.runs.size(), 72U);
+  EXPECT_EQ(g.analysis.runs.size(), 108U);
   const auto& z = g.analysis.z_fit;
   ASSERT_TRUE(z.ok);
   ASSERT_TRUE(std::isfinite(z.i_c_se));
@@ -51,10 +51,12 @@ void expect_recovers(const dv::RigidityGroup& g, const dv::testing::PaperLaw& la
   ASSERT_NE(bp, nullptr);
   EXPECT_EQ(bp->value, z.i_c);
   EXPECT_EQ(bp->uncertainty, z.i_c_se);
+  // μ_eff is judged above and below the group's own I_c, where it saturates.
   const auto* mu = g.analysis.check("mu_saturation");
   ASSERT_NE(mu, nullptr);
-  ASSERT_NE(mu->status, dv::CheckStatus::skipped) << mu->detail;
-  EXPECT_NEAR(std::log(mu->value / law.i_c), 0.0, std::log(1.5));
+  EXPECT_EQ(mu->status, dv::CheckStatus::pass) << mu->detail;
+  EXPECT_NEAR(std::exp(g.analysis.mu_fit.u_c), z.i_c, 1e-9 * z.i_c);
+  EXPECT_NEAR(mu->value, 0.0, 0.01);
 }
 
 }  // namespace
@@ -118,7 +120,7 @@ TEST(Rigidity, RunsWithoutKappaAreCountedAndLeftOut) {
   runs.insert(runs.end(), more.begin(), more.end());
   const auto r = dv::analyse_rigidity(runs, criteria());
   ASSERT_TRUE(r.present());
-  EXPECT_EQ(r.runs_without_kappa, 72U);
+  EXPECT_EQ(r.runs_without_kappa, 108U);
   ASSERT_EQ(r.engines.size(), 1U);
   EXPECT_EQ(r.engines[0].groups.size(), 2U);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The observables of one run (SPEC §7), extracted from the common trajectory
+// The observables of one run (design §7), extracted from the common trajectory
 // alone so every engine is measured by exactly the same code.
 #include <cmath>
 #include <filesystem>

@@ -29,10 +29,12 @@ struct ReportOptions {
 
 struct ReportOutcome {
   std::size_t runs = 0;
-  std::size_t passed = 0, failed = 0, skipped = 0;
+  std::size_t excluded = 0;           // runs left out of every claim (unhealthy or not judged)
+  std::size_t passed = 0, failed = 0, inconclusive = 0;
   std::vector<std::string> figures;   // names of the figures embedded
   std::filesystem::path html, markdown;
   std::string markdown_text;
+  // A claim failed; inconclusive checks are not failures.
   [[nodiscard]] bool claims_failed() const { return failed > 0; }
 };
 

@@ -15,5 +15,11 @@ if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(engine_registry_tests engine
     SOURCES tests/test_registry.cpp
     LIBS dembench::adapters)
+  # Claims every engine must meet, written once and run on each installed
+  # one (issue #14): the gravity modes' free fall, wall forces as interval means.
+  dembench_add_test(engine_physics_tests engine
+    SOURCES tests/engine_cell.cpp tests/test_engine_gravity.cpp tests/test_engine_wall_impulse.cpp
+    LIBS dembench::adapters
+    TIMEOUT 300)
 endif()
 add_subdirectory(verification)

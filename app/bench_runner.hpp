@@ -1,5 +1,5 @@
 #pragma once
-// `dembench bench` (SPEC §10): the same shared state replicated to several N,
+// `dembench bench` (design §10): the same shared state replicated to several N,
 // every engine at the same dt and skin with output off, loop time from each
 // engine's own timer, repeated; particle-steps/s, ratios to reference_dem and
 // the exponent of cost per step against N. The JSON it writes is documented

@@ -231,6 +231,10 @@ std::string summary_markdown(const Campaign& camp, const std::vector<JobRecord>&
 CampaignSummary run_campaign(const CampaignOptions& o) {
   const Campaign camp = load_campaign(o.file);
   check_engines(o.engines);
+  // A sweep's declared subset must name registered engines: a typo there
+  // would silently drop its jobs.
+  for (const auto& job : camp.jobs)
+    for (const auto& name : job.engines) (void)make_engine(name);
   FolderLock folder_lock(o.out);
   const CampaignLayout layout{o.out};
   validation::write_text_atomically(o.out / "campaign.toml", read_file(o.file));

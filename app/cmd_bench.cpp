@@ -40,7 +40,7 @@ void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
 void register_bench(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand(
-      "bench", "Per-step cost of each engine on the same replicated state (SPEC §10): particle-steps/s, "
+      "bench", "Per-step cost of each engine on the same replicated state (design §10): particle-steps/s, "
                "ratios to reference_dem, and the exponent of cost per step against N.");
   cmd->add_option("--engines", a->engines, "Comma-separated engines (default: every installed one)");
   cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',');

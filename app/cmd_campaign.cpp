@@ -1,4 +1,4 @@
-// dembench campaign CAMPAIGN.toml --engines a,b,c [-j N] -o DIR (SPEC §11).
+// dembench campaign CAMPAIGN.toml --engines a,b,c [-j N] -o DIR (design §11).
 #include <fmt/format.h>
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// dembench extract TRAJ.h5 [-o OBS.json]: the observables of one run (SPEC §7).
+// dembench extract TRAJ.h5 [-o OBS.json]: the observables of one run (design §7).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -27,7 +27,7 @@ void register_extract(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "extract", "Measure one run's observables, each with its uncertainty, from a common "
                  "trajectory; writes OBS.json (default: TRAJ with extension .obs.json).");
-  cmd->add_option("trajectory", args->trajectory, "Trajectory file (HDF5, SPEC §6)")
+  cmd->add_option("trajectory", args->trajectory, "Trajectory file (HDF5, design §6)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "Observables JSON to write");

@@ -1,4 +1,4 @@
-// dembench prepare CASE -o STATE.h5: the shared initial state (SPEC §3).
+// dembench prepare CASE -o STATE.h5: the shared initial state (design §3).
 #include <fmt/format.h>
 
 #include <memory>

@@ -1,4 +1,4 @@
-// dembench report DIR [-o report.html]: checks, agreement, figures (SPEC §8, §11).
+// dembench report DIR [-o report.html]: checks, agreement, figures (design §8, §11).
 #include <fmt/format.h>
 
 #include <iostream>

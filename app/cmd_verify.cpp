@@ -1,4 +1,4 @@
-// `dembench verify`: the Chung & Ooi (2011) impact tests (SPEC §9) on every
+// `dembench verify`: the Chung & Ooi (2011) impact tests (design §9) on every
 // selected engine, against Hertz and rigid-body impact theory, with the
 // criteria of adapters/verification/criteria.toml.
 #include <fmt/format.h>
@@ -73,7 +73,7 @@ void run_verify(const VerifyOptions& o) {
 }  // namespace
 
 void register_verify(CLI::App& app) {
-  auto* cmd = app.add_subcommand("verify", "Chung & Ooi (2011) particle impact tests on each engine (SPEC §9).");
+  auto* cmd = app.add_subcommand("verify", "Chung & Ooi (2011) particle impact tests on each engine (design §9).");
   static VerifyOptions o;
   cmd->add_option("--engines", o.engines, "Comma-separated engines (default: every installed one).");
   cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/).");

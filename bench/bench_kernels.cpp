@@ -1,4 +1,4 @@
-// Per-step cost of reference_dem (SPEC §10) on the shear cell: one compacted
+// Per-step cost of reference_dem (design §10) on the shear cell: one compacted
 // 10 d x 6 d x 15 d cell (acetate, E/100, P = 78 Pa), tiled periodically in
 // x and z to reach ~1e4 and ~1e5 particles, then sheared at U = 1 m/s from a
 // linear profile. Reported as particle-steps per second (counter

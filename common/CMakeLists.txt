@@ -35,6 +35,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_case_derived.cpp
       tests/test_campaign.cpp
       tests/test_trajectory.cpp
+      tests/test_trajectory_sampling.cpp
       tests/test_subprocess.cpp
     LIBS dembench::common ${HDF5_C_LIBRARIES})
   target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -9,6 +9,7 @@ add_library(reference_dem
   src/force_pass.cpp
   src/shear_cell_build.cpp
   src/shear_protocol.cpp
+  src/wall_forces.cpp
 )
 add_library(reference_dem::reference_dem ALIAS reference_dem)
 target_include_directories(reference_dem PUBLIC

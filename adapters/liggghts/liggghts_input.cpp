@@ -244,6 +244,47 @@ RunPlan plan_collision(const Case& c, const State& s, const RunOptions& o,
   return plan;
 }
 
+// Wall forces as interval means (docs/trajectory_schema.md, force_sampling):
+// store/force keeps each wall particle's contact force, reduce sums it per
+// wall every step, and ave/time averages the sums over the N steps ending
+// at each sample. The print must come after ave/time, whose end_of_step has
+// to run first on a sample step for its values to be current there.
+std::string wall_block(long long every) {
+  std::string d;
+  d += "compute ftop top reduce sum f_wallf[1] f_wallf[2] f_wallf[3]\n";
+  d += "compute fbot bottom reduce sum f_wallf[1] f_wallf[2] f_wallf[3]\n";
+  d += fmt::format("fix wall_mean all ave/time 1 {0} {0} c_ftop[1] c_ftop[2] c_ftop[3] c_fbot[1] "
+                   "c_fbot[2] c_fbot[3]\n",
+                   every);
+  d += "compute tcom top com\n";
+  d += "variable w_step equal step\n";
+  const char* names[] = {"tx", "ty", "tz", "ftx", "fty", "ftz", "fbx", "fby", "fbz"};
+  const char* srcs[] = {"c_tcom[1]",      "c_tcom[2]",      "c_tcom[3]",
+                        "f_wall_mean[1]", "f_wall_mean[2]", "f_wall_mean[3]",
+                        "f_wall_mean[4]", "f_wall_mean[5]", "f_wall_mean[6]"};
+  std::string line = "${w_step}";
+  for (int k = 0; k < 9; ++k) {
+    d += fmt::format("variable w_{} equal {}\n", names[k], srcs[k]);
+    line += fmt::format(" ${{w_{}}}", names[k]);
+  }
+  d += fmt::format("fix wall_out all print {} \"{}\" file {} screen no title none\n", every, line,
+                   kWallFile);
+  return d;
+}
+
+// Production gravity: F = -m a per group, with the accelerations of derive()
+// (fix gravity adds m a to each atom of its group; a case has one bed and
+// one intruder material, so one fix per group is exact).
+std::string gravity_block(const DerivedQuantities& dq, bool has_bed, bool has_intruders) {
+  std::string d;
+  if (has_intruders && dq.intruder_gravity > 0.0)
+    d += fmt::format("fix gravity_intruders intruders gravity {} vector 0.0 -1.0 0.0\n",
+                     num(dq.intruder_gravity));
+  if (has_bed && dq.bed_gravity > 0.0)
+    d += fmt::format("fix gravity_bed bed gravity {} vector 0.0 -1.0 0.0\n", num(dq.bed_gravity));
+  return d;
+}
+
 RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const DerivedQuantities& dq) {
   const auto& sh = c.shear;
   RunPlan plan;
@@ -389,34 +430,14 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
     // Output covers the production only, as reference_dem's does; steps
     // restart at 0 so frames fall at the same times in both engines.
     d += "# production\nreset_timestep 0\n";
-    if (plan.walls) {
-      d += "compute ftop top reduce sum f_wallf[1] f_wallf[2] f_wallf[3]\n";
-      d += "compute fbot bottom reduce sum f_wallf[1] f_wallf[2] f_wallf[3]\n";
-      d += "compute tcom top com\n";
-      d += "variable w_step equal step\n";
-      const char* names[] = {"tx", "ty", "tz", "ftx", "fty", "ftz", "fbx", "fby", "fbz"};
-      const char* srcs[] = {"c_tcom[1]", "c_tcom[2]", "c_tcom[3]", "c_ftop[1]", "c_ftop[2]",
-                            "c_ftop[3]", "c_fbot[1]", "c_fbot[2]", "c_fbot[3]"};
-      std::string line = "${w_step}";
-      for (int k = 0; k < 9; ++k) {
-        d += fmt::format("variable w_{} equal {}\n", names[k], srcs[k]);
-        line += fmt::format(" ${{w_{}}}", names[k]);
-      }
-      d += fmt::format("fix wall_out all print {} \"{}\" file {} screen no title none\n",
-                       plan.wall_every, line, kWallFile);
-    }
+    if (plan.walls) d += wall_block(plan.wall_every);
     d += output_block(plan);
 
     if (sh.driving.boundary == Boundary::constant_volume) {
       // Freeze the gap reached at the end of the pre-shear (SPEC §3).
       d += "unfix top_load\nfix top_y top setforce NULL 0.0 NULL\nvelocity top set NULL 0.0 NULL\n";
     }
-    if (sh.gravity.mode == GravityMode::modified) {
-      if (!intr.empty())
-        d += fmt::format("fix gravity intruders gravity {} vector 0.0 -1.0 0.0\n", num(sh.gravity.g));
-    } else {
-      d += fmt::format("fix gravity mobile gravity {} vector 0.0 -1.0 0.0\n", num(sh.gravity.g));
-    }
+    d += gravity_block(dq, !bed.empty(), !intr.empty());
     const bool stop_check = o.write_output && o.max_steps == 0 && !intr.empty() &&
                             sh.protocol.stop_intruder_distance > 0.0;
     if (!stop_check) {

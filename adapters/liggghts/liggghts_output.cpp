@@ -275,7 +275,10 @@ void convert_output(const std::filesystem::path& run_dir, const RunPlan& plan,
 
   const auto partial = std::filesystem::path(out.string() + ".partial");
   try {
-    TrajectoryWriter writer(out, header, box, plan.particles);
+    TrajectoryHeader h = header;
+    // The deck averages the wall forces over each interval (wall_block).
+    if (plan.walls) h.wall_force_sampling = WallForceSampling::interval_mean;
+    TrajectoryWriter writer(out, h, box, plan.particles);
     if (plan.frame_every > 0) {
       DumpReader particles(run_dir / kParticleDump, "NUMBER OF ATOMS", "ATOMS");
       std::optional<DumpReader> contacts;

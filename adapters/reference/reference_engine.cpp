@@ -34,6 +34,7 @@ TrajectoryHeader header_for(const Case& c) {
   h.case_name = c.name;
   h.case_sha256 = c.sha256();
   h.case_text = c.source_text;
+  h.wall_force_sampling = WallForceSampling::interval_mean;  // rdem::run_shear's wall hook
   return h;
 }
 
@@ -46,8 +47,8 @@ RunResult run_shear_case(const Case& c, const State& state, const std::filesyste
   rdem::ShearRunSpec spec;
   spec.top_velocity = sc.driving.top_velocity;
   spec.constant_volume = sc.driving.boundary == Boundary::constant_volume;
-  spec.production_gravity =
-      sc.gravity.mode == GravityMode::full ? rdem::GravityMode::all : rdem::GravityMode::intruders;
+  // The accelerations come from derive(), as in every engine.
+  spec.production_gravity = {q.bed_gravity, q.intruder_gravity};
   spec.preshear_strain = sc.protocol.preshear_strain;
   spec.max_strain = sc.protocol.max_strain;
   spec.stop_intruder_distance = sc.protocol.stop_intruder_distance;

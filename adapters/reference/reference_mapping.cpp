@@ -47,7 +47,7 @@ rdem::Config shear_config(const Case& c, int threads) {
   cfg.skin = q.skin > 0.0 ? q.skin : 0.1 * sc.geometry.diameter;
   cfg.restitution = c.contact.restitution;
   cfg.materials = materials(c);
-  cfg.g = sc.gravity.g;
+  // No gravity: the shear protocol sets the production's (run_shear).
   // Free under the load in both boundaries: a constant-volume gap is frozen
   // only at the end of the pre-shear (SPEC §3).
   cfg.top_mode = rdem::TopWallMode::free_y;
@@ -113,7 +113,8 @@ ContactList contacts_of(const rdem::Simulation& sim) {
 
 WallSample wall_sample_of(const rdem::Simulation& sim) {
   WallSample w;
-  const rdem::WallForces f = sim.wall_forces();
+  // The mean since the previous sample (rdem::Hooks::wall).
+  const rdem::WallForces f = sim.wall_force_mean();
   w.time = sim.time();
   w.top_position = vec(sim.top_wall_position());
   w.top_force = vec(f.top);

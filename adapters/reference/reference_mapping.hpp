@@ -29,6 +29,7 @@ std::vector<rdem::ParticleInit> particles_from_state(const State& s);
 // The simulation's current frame and contacts in the common format.
 Frame frame_of(const rdem::Simulation& sim);
 ContactList contacts_of(const rdem::Simulation& sim);
+// A wall sample of the shear protocol: forces averaged over the interval.
 WallSample wall_sample_of(const rdem::Simulation& sim);
 
 Progress progress_of(const rdem::ProgressInfo& p);

@@ -78,6 +78,37 @@ class H5Appender:
         self.pending_bytes = 0
 
 
+class WallSums:
+    """Per-step sums of the walls' contact forces over one sampling interval,
+    so that a wall sample is the interval's mean force, not one step's.
+    utils.sumForces loops in C++ (after a sync, as O.forces.f(id, sync=True)):
+    about 8 us per component for 150 bodies, against 130 us for the three
+    components from a Python loop over O.forces.f."""
+
+    def __init__(self, yade, top_ids, bottom_ids):
+        from yade import utils
+        from yade.minieigenHP import Vector3
+        self.sum_forces = utils.sumForces
+        self.axes = (Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1))
+        self.top_ids = list(top_ids)
+        self.bottom_ids = list(bottom_ids)
+        self.restart()
+
+    def restart(self):
+        self.top = [0.0, 0.0, 0.0]
+        self.bottom = [0.0, 0.0, 0.0]
+        self.steps = 0
+
+    def add(self):
+        s, axes = self.sum_forces, self.axes
+        for ids, acc in ((self.top_ids, self.top), (self.bottom_ids, self.bottom)):
+            if ids:
+                acc[0] += s(ids, axes[0])
+                acc[1] += s(ids, axes[1])
+                acc[2] += s(ids, axes[2])
+        self.steps += 1
+
+
 class Run:
     def __init__(self, params, yade):
         from yade import O
@@ -98,6 +129,8 @@ class Run:
         self.h5 = None
         self.contact_count = 0
         self.frame_count = 0
+        self.wall_sums = None
+        self.wall_sum_seconds = 0.0     # wall clock of the per-step wall sums
 
     # ------------------------------------------------------------------ scene
     def build(self):
@@ -200,10 +233,13 @@ class Run:
         self.O.forces.setPermF(self.clump_id, self.Vector3(0, 0, 0))
 
     def set_gravity(self, on):
+        """Production gravity: F_y = -m a with the accelerations the C++ side
+        took from derive() (one for bed particles, one for intruders)."""
         g = self.p["gravity"]
-        ids = self.intruder_ids if g["mode"] == "modified" else self.flowing_ids
-        for bid in ids:
-            f = -self.O.bodies[bid].state.mass * g["g"] if on else 0.0
+        intruders = set(self.intruder_ids)
+        for bid in self.flowing_ids:
+            a = g["intruder"] if bid in intruders else g["bed"]
+            f = -self.O.bodies[bid].state.mass * a if on else 0.0
             self.O.forces.setPermF(bid, self.Vector3(0, f, 0))
 
     # ---------------------------------------------------------------- output
@@ -267,14 +303,14 @@ class Run:
         self.frame_count += 1
 
     def write_walls(self, t):
-        V = self.Vector3
-        f = self.O.forces
-        top = V(0, 0, 0)
-        for bid in self.top_members:
-            top += f.f(bid, sync=True)
-        bottom = V(0, 0, 0)
-        for bid in self.bottom_ids:
-            bottom += f.f(bid, sync=True)
+        """One wall sample: the mean of the per-step wall forces summed by
+        advance() since the previous sample (the interval's impulse over
+        its duration), then the sums restart."""
+        sums = self.wall_sums
+        k = max(sums.steps, 1)
+        top = [c / k for c in sums.top]
+        bottom = [c / k for c in sums.bottom]
+        sums.restart()
         centre = [0.0, 0.0, 0.0]
         if self.top_members:
             for bid in self.top_members:
@@ -285,18 +321,33 @@ class Run:
             centre = [c / len(self.top_members) for c in centre]
         self.walls.append("time", [t])
         self.walls.append("top_position", [centre])
-        self.walls.append("top_force", [[top[0], top[1], top[2]]])
-        self.walls.append("bottom_force", [[bottom[0], bottom[1], bottom[2]]])
+        self.walls.append("top_force", [top])
+        self.walls.append("bottom_force", [bottom])
 
     # ------------------------------------------------------------------- run
-    def advance(self, n):
+    def advance(self, n, sum_walls=False):
         # O.step() in a loop rather than O.run(n, True): the latter waits for
         # its worker thread by polling, about 40 ms per call on this machine,
         # while O.step() costs a few microseconds.
         step = self.O.step
         t0 = time.perf_counter()
-        for _ in range(n):
-            step()
+        if sum_walls:
+            # The forces of a step stay in O.forces until the next step's
+            # ForceResetter: sum them after each step. Timed on its own, so
+            # the loop time stays the engine's.
+            add = self.wall_sums.add
+            clock = time.perf_counter
+            spent = 0.0
+            for _ in range(n):
+                step()
+                t1 = clock()
+                add()
+                spent += clock() - t1
+            self.wall_sum_seconds += spent
+            self.loop_seconds -= spent
+        else:
+            for _ in range(n):
+                step()
         self.loop_seconds += time.perf_counter() - t0
         self.steps += n
 
@@ -364,12 +415,15 @@ class Run:
             if stage.get("freeze_top_wall"):
                 self.freeze_top_wall()
             output = writing and stage.get("output", True)
+            sum_walls = output and bool(wall_every) and has_walls
+            if sum_walls:
+                self.wall_sums = WallSums(self.yade, self.top_members, self.bottom_ids)
             chunk = math.gcd(frame_every, wall_every) if output else 0
             if chunk <= 0:
                 chunk = max(1, min(total, p.get("progress_every", total) or total))
             while done < total:
                 n = min(chunk, total - done)
-                self.advance(n)
+                self.advance(n, sum_walls)
                 done += n
                 t += n * dt
                 self.check_finite()
@@ -395,6 +449,9 @@ class Run:
             "loop_seconds": self.loop_seconds,
             "startup_seconds": startup_seconds,
             "bodies": len(self.O.bodies),
+            "wall_sum_seconds": self.wall_sum_seconds,
+            # /walls forces are interval means (docs/trajectory_schema.md).
+            "wall_force_sampling": "interval_mean",
         }
         if self.h5 is not None:
             for appender in (self.frames, self.contacts, self.walls):

@@ -52,6 +52,7 @@ class RawFile {
   }
 
   [[nodiscard]] bool has(const char* name) const { return H5Lexists(file_.get(), name, H5P_DEFAULT) > 0; }
+  [[nodiscard]] bool has_attr(const char* name) const { return H5Aexists(file_.get(), name) > 0; }
 
   [[nodiscard]] std::vector<hsize_t> dims(const char* name) const {
     if (!has_path(name)) fail(fmt::format("dataset '{}'", name), "it is missing");
@@ -199,6 +200,10 @@ Timing convert_output(const std::filesystem::path& raw, const TrajectoryHeader& 
   TrajectoryHeader h = header;
   h.engine = "yade";
   if (h.engine_version.empty()) h.engine_version = summary.yade_version;
+  // The driver says how it sampled the wall forces; a raw file without the
+  // attribute comes from a driver that recorded one step's force.
+  if (f.has_attr("wall_force_sampling") && f.attr_string("wall_force_sampling") == "interval_mean")
+    h.wall_force_sampling = WallForceSampling::interval_mean;
   TrajectoryWriter writer(out, h, box, particles);
   for (hsize_t k = 0; k < frames; ++k) {
     Frame fr;

@@ -148,8 +148,11 @@ nlohmann::json shear_parameters(const Case& c, const State& s, const RunOptions&
   p["particles"] = particles(s, vel, ang);
   p["fixed_rows"] = nlohmann::json::array();
   p["top_wall"] = {{"velocity", u}, {"mass", q.top_wall_mass}, {"load", load}};
-  p["gravity"] = {{"mode", sc.gravity.mode == GravityMode::modified ? "modified" : "full"},
-                  {"g", sc.gravity.g}};
+  // Production gravity as accelerations along -y from derive(), as every
+  // engine applies it: the driver sets F_y = -m a on each free body.
+  p["gravity"] = {{"mode", to_string(sc.gravity.mode)},
+                  {"bed", q.bed_gravity},
+                  {"intruder", q.intruder_gravity}};
   // Intruder centre closer than this to the bottom plane ends the run.
   const double stop_height = sc.protocol.stop_intruder_distance > 0
                                  ? planes.y_bottom + sc.protocol.stop_intruder_distance
@@ -195,7 +198,7 @@ nlohmann::json collision_parameters(const Case& c, const State& s, const RunOpti
       fixed.push_back(i);
   p["fixed_rows"] = fixed;
   p["top_wall"] = {{"velocity", 0.0}, {"mass", 0.0}, {"load", 0.0}};
-  p["gravity"] = {{"mode", "modified"}, {"g", 0.0}};
+  p["gravity"] = {{"mode", "none"}, {"bed", 0.0}, {"intruder", 0.0}};
   p["stages"] = nlohmann::json::array(
       {{{"name", "collision"},
         {"steps", static_cast<long long>(std::ceil(q.collision_duration / q.dt))},

@@ -1,4 +1,4 @@
-// The mixing rules and time scales of SPEC §4 and §9, shared by every engine
+// The mixing rules and time scales of design §4 and §9, shared by every engine
 // adapter so that "the same case" means the same numbers everywhere.
 #include <algorithm>
 #include <cmath>

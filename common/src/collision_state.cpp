@@ -1,4 +1,4 @@
-// The two-body state of a particle-level test (SPEC §9): body a at the origin,
+// The two-body state of a particle-level test (design §9): body a at the origin,
 // body b on the +x axis at a surface gap, so every engine starts from the same
 // numbers. A wall is a fixed sphere of very large radius (cases/SCHEMA.md).
 #include <fmt/format.h>

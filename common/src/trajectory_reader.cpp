@@ -39,6 +39,16 @@ void expect_shape(const h5::Where& w, const char* path, const std::vector<hsize_
   }
 }
 
+// Absent in files older than the attribute: those recorded one step's force.
+WallForceSampling read_force_sampling(hid_t walls, const h5::Where& w) {
+  if (H5Aexists(walls, "force_sampling") <= 0) return WallForceSampling::instantaneous;
+  const auto v = h5::read_attr_string(walls, "force_sampling", w, "group '/walls'");
+  for (const auto s : {WallForceSampling::instantaneous, WallForceSampling::interval_mean})
+    if (v == to_string(s)) return s;
+  w.fail("group '/walls'",
+         fmt::format("has force_sampling '{}', not 'instantaneous' or 'interval_mean'", v));
+}
+
 }  // namespace
 
 TrajectoryReader::TrajectoryReader(const std::filesystem::path& path)
@@ -165,7 +175,8 @@ TrajectoryReader::TrajectoryReader(const std::filesystem::path& path)
         w.fail("dataset '/contacts/offset'", fmt::format("decreases at frame {}", i - 1));
   }
   {
-    h5::open_group(root, "walls", w);
+    const auto g = h5::open_group(root, "walls", w);
+    m.header.wall_force_sampling = read_force_sampling(g.get(), w);
     const auto tdims = h5::dims_of(root, "walls/time", w);
     expect_shape(w, "/walls/time", tdims, {-1});
     const auto t = static_cast<long long>(tdims[0]);

@@ -14,6 +14,14 @@
 
 namespace dembench {
 
+const char* to_string(WallForceSampling s) {
+  switch (s) {
+    case WallForceSampling::instantaneous: return "instantaneous";
+    case WallForceSampling::interval_mean: return "interval_mean";
+  }
+  return "?";
+}
+
 namespace {
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -137,6 +145,7 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, Trajectory
   m.ftangential = h5::create_extendible(m.contacts.get(), "force_tangential", H5T_IEEE_F64LE, {3},
                                         4096, true, w);
   m.walls = h5::create_group(root, "walls", w);
+  h5::write_attr_string(m.walls.get(), "force_sampling", to_string(header.wall_force_sampling), w);
   m.wtime = h5::create_extendible(m.walls.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
   m.wtop = h5::create_extendible(m.walls.get(), "top_position", H5T_IEEE_F64LE, {3}, 1024, false, w);
   m.wtopf = h5::create_extendible(m.walls.get(), "top_force", H5T_IEEE_F64LE, {3}, 1024, false, w);

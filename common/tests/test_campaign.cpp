@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include <unistd.h>
+
 #include "dembench/campaign.hpp"
 #include "dembench/error.hpp"
 
@@ -74,4 +76,38 @@ TEST(Campaign, AJobWithABadOverrideNamesTheCampaignAndJob) {
     EXPECT_NE(m.find("job s-001"), std::string::npos) << m;
     EXPECT_NE(m.find("top_velocity must be positive"), std::string::npos) << m;
   }
+}
+
+// A sweep's declared engines: its jobs run on those alone.
+TEST(Campaign, ReproductionSubsetIsDeclaredPerSweep) {
+  const auto c = load_campaign(fs::path(DEMBENCH_SOURCE_DIR) / "cases/campaigns/reproduce.toml");
+  std::map<std::string, int> on;
+  for (const auto& j : c.jobs)
+    for (const char* e : {"reference", "liggghts", "yade"})
+      if (j.runs_on(e)) on[e]++;
+  EXPECT_EQ(on["reference"], static_cast<int>(c.jobs.size()));
+  EXPECT_EQ(on["liggghts"], 6);  // four rates spanning I_c with steel, three densities at U = 2
+  EXPECT_EQ(on["yade"], 6);
+  std::set<double> steel_rates;
+  for (const auto& j : c.jobs)
+    if (j.runs_on("yade") && j.spec.shear.particles.intruder_material == "steel")
+      steel_rates.insert(j.spec.shear.driving.top_velocity);
+  EXPECT_EQ(steel_rates.size(), 4u);
+}
+
+TEST(Campaign, SweepEnginesMustBeANonEmptyListOfNames) {
+  const auto dir = fs::temp_directory_path() / ("dembench-sweep-engines-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(DEMBENCH_SOURCE_DIR) / "cases/campaigns/quick_base.toml", dir / "base.toml",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "c.toml") << "[campaign]\nname = \"c\"\nbase = \"base.toml\"\n"
+                                   "[[sweep]]\nname = \"s\"\nengines = []\n"
+                                   "[sweep.vary]\n\"driving.top_velocity\" = [1.0]\n";
+  try {
+    (void)load_campaign(dir / "c.toml");
+    ADD_FAILURE() << "an empty engines list was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.s.engines"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }

@@ -1,4 +1,4 @@
-// Derived quantities against hand calculations from SPEC §3, §4 and §9.
+// Derived quantities against hand calculations from design §3, §4 and §9.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +30,7 @@ TEST(Derived, QuickCaseNumbers) {
   EXPECT_NEAR(q.wall_area, area, 1e-15);
   EXPECT_NEAR(q.load, 78.0 * area, 1e-12);
   EXPECT_NEAR(q.top_wall_mass, 78.0 * area / 9.81, 1e-12);
-  // Bed-bed contact time at U = 1 m/s from SPEC §9; the steel pairs are
+  // Bed-bed contact time at U = 1 m/s from design §9; the steel pairs are
   // shorter, and derive() takes the shortest pair.
   const double m = 1300 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double y = 1.0 / (2 * (1 - 0.43 * 0.43) / 2.9e7);
@@ -54,4 +54,22 @@ TEST(Derived, CollisionContactTimeIsHertz) {
   EXPECT_NEAR(q.hertz_contact_time, tc, 1e-9 * tc);
   EXPECT_NEAR(q.relative_speed, 20.0, 1e-12);
   EXPECT_NEAR(q.dt, 0.002 * tc, 1e-9 * tc);
+}
+
+// Issue #14: each gravity mode's production accelerations, computed once.
+TEST(Derived, GravityModesGiveTheirAccelerations) {
+  auto c = load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml");
+  const double g = c.shear.gravity.g;
+  const double rho_l = c.materials.at(c.shear.particles.bed_material).density;
+  const double rho_h = c.materials.at(c.shear.particles.intruder_material).density;
+  // modified: the net weight (rho_h - rho_l) V g on each intruder, Eq. 3's.
+  c.shear.gravity.mode = GravityMode::modified;
+  EXPECT_DOUBLE_EQ(derive(c).intruder_gravity, g * (1.0 - rho_l / rho_h));
+  EXPECT_EQ(derive(c).bed_gravity, 0.0);
+  c.shear.gravity.mode = GravityMode::intruder_weight;
+  EXPECT_EQ(derive(c).intruder_gravity, g);
+  EXPECT_EQ(derive(c).bed_gravity, 0.0);
+  c.shear.gravity.mode = GravityMode::full;
+  EXPECT_EQ(derive(c).intruder_gravity, g);
+  EXPECT_EQ(derive(c).bed_gravity, g);
 }

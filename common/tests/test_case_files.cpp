@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "dembench/campaign.hpp"
 #include "dembench/case.hpp"
@@ -51,4 +53,24 @@ TEST(ShippedCases, QuickCaseHasTheDocumentedGeometry) {
   EXPECT_EQ(c.shear.particles.intruder_count, 8);
   EXPECT_EQ(c.shear.gravity.mode, GravityMode::modified);
   EXPECT_EQ(c.sha256().size(), 64u);
+}
+
+// Issue #14: the three gravity modes by name, "modified" when none is given.
+TEST(ShippedCases, GravityModesParseByName) {
+  std::ifstream in(fs::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const auto at = text.find("mode = \"modified\"");
+  ASSERT_NE(at, std::string::npos) << "cases/shear_quick.toml no longer names its gravity mode";
+  const auto with = [&](const std::string& line) {
+    std::string t = text;
+    t.replace(at, std::string("mode = \"modified\"").size(), line);
+    return parse_case(t, "quick with " + line).shear.gravity.mode;
+  };
+  EXPECT_EQ(with("mode = \"modified\""), GravityMode::modified);
+  EXPECT_EQ(with("mode = \"intruder_weight\""), GravityMode::intruder_weight);
+  EXPECT_EQ(with("mode = \"full\""), GravityMode::full);
+  EXPECT_EQ(with(""), GravityMode::modified);
+  EXPECT_THROW(with("mode = \"net\""), CaseError);
 }

@@ -45,6 +45,7 @@ void Simulation::step(bool record_contacts) {
   // A rebuild permutes the (already reset) loads along with everything else.
   compute_forces(true, record_contacts, true);
   final_integrate();
+  if (wall_averaging_) accumulate_wall_forces();
   time_ += cfg_.dt;
   ++step_;
 }

@@ -73,7 +73,7 @@ Gap measure_gap(const Simulation& sim) {
 }
 
 CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hooks& hooks) {
-  sim.set_gravity(GravityMode::none);
+  sim.set_gravity(Gravity{});
   sim.set_top_wall(TopWallMode::free_y, 0.0);
   sim.set_top_load(spec.load);
   sim.setup();
@@ -120,7 +120,7 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
   }
   const TopWallMode pressure_mode = sim.config().top_mode;
   sim.set_top_wall(pressure_mode, u);
-  sim.set_gravity(GravityMode::none);
+  sim.set_gravity(Gravity{});
   sim.setup();
   const double dt = sim.config().dt;
   const bool capped = spec.max_steps > 0;
@@ -162,6 +162,8 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
   for (std::size_t i = 0; i < sim.size(); ++i)
     if (sim.intruder(i)) intruders.push_back(i);
   const bool write = !capped;
+  // Each wall sample is the mean force over the steps since the last one.
+  sim.set_wall_averaging(write && wall_every > 0);
   ProgressTicker ticker(hooks, "production", t_prod);
   long long done = 0;
   res.end_reason = "max_strain";
@@ -182,7 +184,10 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
     done += n;
     res.steps += n;
     if (write && frame_due && hooks.frame) hooks.frame(sim);
-    if (write && wall_every > 0 && done % wall_every == 0 && hooks.wall) hooks.wall(sim);
+    if (write && wall_every > 0 && done % wall_every == 0) {
+      if (hooks.wall) hooks.wall(sim);
+      sim.restart_wall_mean();
+    }
     ticker.tick(sim.time() - res.production_start, done);
     if (spec.stop_intruder_distance > 0.0 && !intruders.empty()) {
       const auto p = sim.positions();
@@ -195,6 +200,7 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
       }
     }
   }
+  sim.set_wall_averaging(false);
   res.end_time = sim.time();
   ticker.tick(sim.time() - res.production_start, done, true);
   return res;

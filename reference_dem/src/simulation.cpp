@@ -91,24 +91,35 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);
 }
 
-void Simulation::set_gravity(GravityMode mode) {
-  cfg_.gravity = mode;
+void Simulation::set_gravity(const Gravity& gravity) {
+  // The last step's pending half kick belongs to the old body forces; the
+  // loads of the current positions then take the new ones, so the next
+  // step's first half kick already feels them, as after LIGGGHTS's setup of
+  // a new run (which recomputes the forces with the new fixes). Otherwise
+  // gravity would start half a kick late.
+  complete_kick();
+  std::vector<double> old_fy(mot_.size());
+  for (std::size_t i = 0; i < mot_.size(); ++i) old_fy[i] = mot_[i].body_fy;
+  cfg_.gravity = gravity;
   refresh_derived_arrays();
+  for (std::size_t i = 0; i < mot_.size(); ++i) load_[i].fy += mot_[i].body_fy - old_fy[i];
 }
 
 void Simulation::refresh_derived_arrays() {
   const auto n = pos_.size();
   top_slots_.clear();
-  const bool all = cfg_.gravity == GravityMode::all;
-  const bool any = cfg_.gravity != GravityMode::none;
+  bottom_slots_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t g = group_[i];
     const bool free = g == kFree;
+    const double a = intruder_[i] ? cfg_.gravity.intruder : cfg_.gravity.bed;
     mot_[i].cim = g != kFrozen ? 1.0 / mass_[i] : 0.0;
-    mot_[i].body_fy = free && any && (all || intruder_[i]) ? -mass_[i] * cfg_.g : 0.0;
+    // The force pass starts each load from this, so gravity costs nothing there.
+    mot_[i].body_fy = free && a != 0.0 ? -mass_[i] * a : 0.0;
     load_[i].inv_mass = free ? 1.0 / mass_[i] : 0.0;
     load_[i].inv_inertia = free ? 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r) : 0.0;
     if (g == kTop) top_slots_.push_back(static_cast<std::int32_t>(i));
+    if (g == kFrozen) bottom_slots_.push_back(static_cast<std::int32_t>(i));
   }
 }
 
@@ -179,18 +190,6 @@ Group Simulation::group(std::size_t k) const {
 }
 bool Simulation::intruder(std::size_t k) const {
   return intruder_[static_cast<std::size_t>(slot_of_input_.at(k))] != 0;
-}
-
-WallForces Simulation::wall_forces() const {
-  WallForces w;
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
-    std::array<double, 3>* dst = group_[i] == kTop ? &w.top : group_[i] == kFrozen ? &w.bottom : nullptr;
-    if (!dst) continue;
-    (*dst)[0] += load_[i].fx;
-    (*dst)[1] += load_[i].fy;
-    (*dst)[2] += load_[i].fz;
-  }
-  return w;
 }
 
 double Simulation::kinetic_energy() const {

@@ -27,7 +27,7 @@ Resting sphere_on_sphere(double x0, double vx, bool periodic) {
   s.cfg.periodic_z = false;
   s.cfg.lx = 0.5;
   s.cfg.restitution = 0.5;
-  s.cfg.gravity = GravityMode::all;
+  s.cfg.gravity = Gravity{9.81, 9.81};
   s.cfg.skin = 0.1 * kR;
   const double mass = sphere_mass(kR, kGlassDensity);
   const double y_eff = law::effective_youngs(m.youngs, m.poisson, m.youngs, m.poisson);

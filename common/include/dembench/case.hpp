@@ -30,7 +30,7 @@ enum class Boundary { constant_pressure, constant_volume };
 enum class GravityMode { modified, intruder_weight, full };
 const char* to_string(GravityMode m);
 
-// The contact law is SPEC §4; only its parameters vary between cases.
+// The contact law is design §4; only its parameters vary between cases.
 struct ContactSettings {
   double restitution = 0.9;       // e, one value for every pair
   double stiffness_scale = 100.0; // every E is divided by this
@@ -101,7 +101,7 @@ struct ShearCase {
   Output output;
 };
 
-// Particle-level verification (SPEC §9): two spheres, or a sphere and a wall
+// Particle-level verification (design §9): two spheres, or a sphere and a wall
 // represented as a fixed sphere of very large radius.
 struct CollisionBody {
   std::string material;
@@ -178,11 +178,11 @@ DerivedQuantities derive(const Case& c);
 // Human-readable table of derived quantities, as printed by check-case.
 std::string describe(const Case& c, const DerivedQuantities& d);
 
-// Mixing rules of SPEC §4, exposed for every engine and adapter to share.
+// Mixing rules of design §4, exposed for every engine and adapter to share.
 double effective_youngs(const Material& a, const Material& b, double stiffness_scale);
 double effective_shear(const Material& a, const Material& b, double stiffness_scale);
 double pair_friction(const Material& a, const Material& b);
-// Hertz contact time 2.87 (m*^2/(R* Y*^2 v))^(1/5) (SPEC §9).
+// Hertz contact time 2.87 (m*^2/(R* Y*^2 v))^(1/5) (design §9).
 double hertz_contact_time(double m_eff, double r_eff, double y_eff, double v);
 // Rayleigh wave time pi R sqrt(rho/G) / (0.1631 nu + 0.8766).
 double rayleigh_time(double radius, const Material& m, double stiffness_scale);

@@ -23,6 +23,14 @@ using Vec3List = std::vector<Vec3>;
 enum class ParticleKind : std::int8_t { bed = 0, intruder = 1, wall_bottom = 2, wall_top = 3 };
 const char* to_string(ParticleKind k);
 
+// What /walls top_force and bottom_force hold (the /walls attribute
+// force_sampling): one step's force at the sample time, or the mean force
+// over the steps since the previous sample (the interval's impulse divided
+// by its duration). Files written before the attribute existed read as
+// instantaneous, which is what every engine recorded then.
+enum class WallForceSampling : std::int8_t { instantaneous = 0, interval_mean = 1 };
+const char* to_string(WallForceSampling s);
+
 struct TrajectoryHeader {
   std::string engine;
   std::string engine_version;
@@ -30,6 +38,7 @@ struct TrajectoryHeader {
   std::string case_sha256;
   std::string case_text;     // stored as /case
   std::string created_utc;   // ISO 8601; filled by the writer when empty
+  WallForceSampling wall_force_sampling = WallForceSampling::instantaneous;
 };
 
 struct Box {

@@ -54,6 +54,8 @@ struct ProgressInfo {
 
 struct Hooks {
   std::function<void(const Simulation&)> frame;  // called with contacts recorded if asked
+  // At each wall sample; sim.wall_force_mean() is then the mean over the
+  // steps since the previous sample (or since production started).
   std::function<void(const Simulation&)> wall;
   std::function<void(const ProgressInfo&)> progress;
   double progress_interval_s = 2.0;  // wall clock between progress calls
@@ -84,12 +86,12 @@ CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hook
 struct ShearRunSpec {
   double top_velocity = 1.0;
   bool constant_volume = false;  // gap frozen at the end of pre-shear
-  GravityMode production_gravity = GravityMode::intruders;
+  Gravity production_gravity{0.0, 9.81};  // bed, intruders (m/s^2 along -y)
   double preshear_strain = 5.0;
   double max_strain = 50.0;              // total (pre-shear included), as in cases/SCHEMA.md
   double stop_intruder_distance = 0.0;   // intruder centre to y_b; 0: off
   double frame_interval = 0.0;           // s; 0: no frames
-  double wall_interval = 0.0;            // s; 0: no wall samples
+  double wall_interval = 0.0;            // s; 0: no wall samples (each the interval's mean)
   bool contacts = true;
   long long max_steps = 0;               // > 0: stop after this many steps in all
 };

@@ -21,7 +21,13 @@ enum class Group : std::uint8_t {
   top_wall = 2,  // part of the rigid top wall
 };
 
-enum class GravityMode { none, intruders, all };
+// Body accelerations along -y (m/s^2) of the free particles, one per kind:
+// each feels F_y = -m a. The caller decides what they are (the suite's net,
+// intruder-only or full gravity); walls never feel them.
+struct Gravity {
+  double bed = 0.0;
+  double intruder = 0.0;
+};
 enum class TopWallMode {
   free_y,   // constant pressure: v_y from the load P A and the contact forces
   fixed_y,  // constant volume: v_y = 0
@@ -53,8 +59,7 @@ struct Config {
   double skin = 0.0;
   double restitution = 0.9;
   std::vector<Material> materials;
-  GravityMode gravity = GravityMode::none;
-  double g = 9.81;  // along -y
+  Gravity gravity{};  // none by default
   TopWallMode top_mode = TopWallMode::fixed_y;
   double top_vx = 0.0;    // prescribed x velocity of the top wall
   double top_load = 0.0;  // N, downward, when top_mode == free_y
@@ -98,7 +103,7 @@ class Simulation {
   [[nodiscard]] long long rebuilds() const { return rebuilds_; }
 
   // Settings the shear protocol switches between stages.
-  void set_gravity(GravityMode mode);
+  void set_gravity(const Gravity& gravity);
   void set_top_wall(TopWallMode mode, double vx);
   void set_top_load(double load) { cfg_.top_load = load; }
   void set_time(double t) { time_ = t; }
@@ -115,7 +120,15 @@ class Simulation {
   [[nodiscard]] bool intruder(std::size_t input_index) const;
 
   [[nodiscard]] const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  // This step's contact forces on the walls.
   [[nodiscard]] WallForces wall_forces() const;
+  // The mean of wall_forces() over the steps since restart_wall_mean(),
+  // accumulated only while set_wall_averaging(true): recording one step's
+  // force would sample a force that fluctuates from step to step.
+  void set_wall_averaging(bool on);
+  void restart_wall_mean();
+  [[nodiscard]] WallForces wall_force_mean() const;  // zero before any step
+  [[nodiscard]] long long wall_mean_steps() const { return wall_sum_steps_; }
   [[nodiscard]] std::array<double, 3> top_wall_position() const { return top_pos_; }
   [[nodiscard]] double top_wall_velocity_y() const { return top_vy_; }
   [[nodiscard]] double top_wall_mass() const { return top_mass_; }
@@ -147,6 +160,7 @@ class Simulation {
   // speed (NaN-sticky through `sum`).
   double initial_integrate(double& sum);
   void final_integrate();
+  void accumulate_wall_forces();  // adds this step's wall forces to wall_sum_
   // The second half kick of a step is left pending and done in the same
   // pass as the next step's first half kick (the two use the same loads, and
   // the arithmetic is unchanged: v + a + a); readers see completed values.
@@ -173,7 +187,7 @@ class Simulation {
   // Derived per slot, in the records (refresh_derived_arrays): the
   // integration inverses in Load, the body force and the contact inverse
   // mass in Motion (0 for frozen: m* = the other's mass, as LIGGGHTS).
-  std::vector<std::int32_t> top_slots_;
+  std::vector<std::int32_t> top_slots_, bottom_slots_;
   std::vector<law::HertzCoefficients> pair_coef_;
   // Sum over the steps since the last rebuild of dt max|v|: no particle has
   // moved farther, so no pair has closed by more than twice this.
@@ -195,6 +209,9 @@ class Simulation {
   double top_mass_ = 0.0;
   double top_fy_ = 0.0;  // contact force on the top wall in y, last evaluation
   std::array<double, 3> top_pos_{};
+  bool wall_averaging_ = false;
+  WallForces wall_sum_;
+  long long wall_sum_steps_ = 0;
   std::vector<ContactRecord> contacts_;
   std::vector<std::vector<Load>> thread_loads_;
   std::vector<std::vector<ContactRecord>> thread_records_;

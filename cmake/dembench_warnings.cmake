@@ -12,7 +12,10 @@ endfunction()
 # Tests are labelled unit, engine or physics (see README); this keeps the
 # labelling in one place.
 function(dembench_add_test target label)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  # SERIAL: the target's tests run alone. A run on several MPI ranks beside
+  # another test oversubscribes the two cores, and LIGGGHTS's per-step
+  # reductions (the wall-force means) then wait a time slice each.
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   dembench_set_warnings(${target})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
@@ -22,7 +25,11 @@ function(dembench_add_test target label)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${target}
-    PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial}
     DISCOVERY_TIMEOUT 60)
 endfunction()

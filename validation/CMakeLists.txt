@@ -1,5 +1,5 @@
-# dembench::validation — the one observable extractor (SPEC §7), the paper's
-# checks (SPEC §8) with criteria as data (criteria.toml), and the report.
+# dembench::validation — the one observable extractor (design §7), the paper's
+# checks (design §8) with criteria as data (criteria.toml), and the report.
 add_library(dembench_validation
   src/stats.cpp
   src/geometry.cpp

@@ -22,7 +22,7 @@ if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(liggghts_failure_tests engine
     SOURCES tests/test_liggghts_failures.cpp
     LIBS dembench::adapters)
-  dembench_add_test(liggghts_shear_tests engine
+  dembench_add_test(liggghts_shear_tests engine SERIAL
     SOURCES tests/test_liggghts_shear.cpp
     LIBS dembench::adapters
     TIMEOUT 600)

@@ -1,4 +1,4 @@
-// Deck and read_data file for LIGGGHTS 3.8 (SPEC §3-§4, ENGINES.md). The
+// Deck and read_data file for LIGGGHTS 3.8 (design §3-§4). The
 // deck keeps the suite's axes (x flow, y vertical, z transverse): LIGGGHTS
 // runs `boundary p fm p` with y vertical, so no axis mapping is needed on the
 // way in or out.
@@ -91,7 +91,7 @@ struct BoxBounds {
 };
 
 // The part of the deck every run shares: units, atom style, data file, the
-// contact law of SPEC §4 with per-type materials, neighbour settings.
+// contact law of design §4 with per-type materials, neighbour settings.
 std::string common_head(const Case& c, const State& s, const std::vector<AtomType>& types,
                         const std::string& boundary, double skin, double dt, int ranks) {
   std::string d;
@@ -170,7 +170,7 @@ std::string output_block(const RunPlan& plan) {
                    plan.frame_every, kParticleDump);
   d += fmt::format("dump_modify dp format \"{}\"\n", fmt_particles);
   if (plan.contacts) {
-    // Exactly these 19 columns (ENGINES.md): pos(6) id(3) force(3)
+    // Exactly these 19 columns (LIGGGHTS 3.8): pos(6) id(3) force(3)
     // force_normal(3) force_tangential(3) delta(1).
     d += "compute cpl all pair/gran/local pos id force force_normal force_tangential delta\n";
     std::string cols, fmt_contacts;
@@ -354,7 +354,7 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
     if (xi.z() >= z0 + lz) xi.z() = z0;
   }
 
-  // Start from the linear profile (SPEC §3): from rest the shear stays
+  // Start from the linear profile (design §3): from rest the shear stays
   // localised for seconds.
   const auto planes = wall_planes(s);
   const double h = planes.top - planes.bottom;
@@ -434,7 +434,7 @@ RunPlan plan_shear(const Case& c, const State& s, const RunOptions& o, const Der
     d += output_block(plan);
 
     if (sh.driving.boundary == Boundary::constant_volume) {
-      // Freeze the gap reached at the end of the pre-shear (SPEC §3).
+      // Freeze the gap reached at the end of the pre-shear (design §3).
       d += "unfix top_load\nfix top_y top setforce NULL 0.0 NULL\nvelocity top set NULL 0.0 NULL\n";
     }
     d += gravity_block(dq, !bed.empty(), !intr.empty());

@@ -46,7 +46,7 @@ struct RunPlan {
   int ranks = 1;
 };
 
-// Builds the deck and data file for `c` started from `state` (SPEC §3-§4 for
+// Builds the deck and data file for `c` started from `state` (design §3-§4 for
 // shear cases, the two-body test of §9 for collision cases). Particle index i
 // of the state becomes LIGGGHTS atom id i + 1. Throws CaseError or
 // EngineError for a case/state this adapter cannot realise.

@@ -49,7 +49,7 @@ rdem::Config shear_config(const Case& c, int threads) {
   cfg.materials = materials(c);
   // No gravity: the shear protocol sets the production's (run_shear).
   // Free under the load in both boundaries: a constant-volume gap is frozen
-  // only at the end of the pre-shear (SPEC §3).
+  // only at the end of the pre-shear (design §3).
   cfg.top_mode = rdem::TopWallMode::free_y;
   cfg.top_load = q.load;
   cfg.top_mass = q.top_wall_mass;

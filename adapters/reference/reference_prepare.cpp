@@ -1,4 +1,4 @@
-// The shared initial state (SPEC §3): loose packing between finned walls,
+// The shared initial state (design §3): loose packing between finned walls,
 // then piston compaction by the loaded top wall, without gravity or shear.
 #include "dembench/reference_prepare.hpp"
 

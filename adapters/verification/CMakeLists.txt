@@ -1,4 +1,4 @@
-# The particle-level verification suite (SPEC §9, Chung & Ooi 2011): theory,
+# The particle-level verification suite (design §9, Chung & Ooi 2011): theory,
 # measurement, criteria (criteria.toml) and the runner behind `dembench verify`.
 add_library(dembench_verification
   src/impact_theory.cpp

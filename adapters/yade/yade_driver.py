@@ -194,7 +194,7 @@ class Run:
                 self.row_of[bid] = row
                 r = pp["radius"][row]
                 m = pp["density"][row] * 4.0 / 3.0 * math.pi * r ** 3
-                O.bodies[bid].state.mass = m  # members keep their own mass (SPEC §4 m*)
+                O.bodies[bid].state.mass = m  # members keep their own mass (design §4 m*)
             wall = p["top_wall"]
             clump = O.bodies[cid]
             clump.state.mass = wall["mass"]

@@ -44,7 +44,7 @@ void check_state(const State& s) {
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 // One YADE FrictMat per state material, E divided by the case's stiffness
-// scale exactly as the mixing rules of SPEC §4 expect.
+// scale exactly as the mixing rules of design §4 expect.
 nlohmann::json materials(const Case& c, const State& s) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& name : s.particles.material_names) {
@@ -124,7 +124,7 @@ nlohmann::json shear_parameters(const Case& c, const State& s, const RunOptions&
   const double t_pre = u != 0.0 ? sc.protocol.preshear_strain / shear_rate : 0.0;
   const double t_prod =
       u != 0.0 ? std::max(0.0, sc.protocol.max_strain - sc.protocol.preshear_strain) / shear_rate : 0.0;
-  // Linear start profile (SPEC §3): from rest the shear stays localised.
+  // Linear start profile (design §3): from rest the shear stays localised.
   const auto n = s.particles.size();
   std::vector<Vec3> vel(n, Vec3::Zero()), ang(n, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i) {

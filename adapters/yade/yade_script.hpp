@@ -1,6 +1,6 @@
 #pragma once
 // From a case and a state to the numbers the YADE driver needs: the whole
-// mapping of SPEC §3-§4 onto YADE is decided here (README.md explains it),
+// mapping of design §3-§4 onto YADE is decided here (README.md explains it),
 // the Python driver only carries it out.
 #include <filesystem>
 

@@ -19,6 +19,12 @@ const char* to_string(GravityMode m) {
   return "?";
 }
 
+double bed_gravity(GravityMode m, double g) { return m == GravityMode::full ? g : 0.0; }
+
+double intruder_gravity(GravityMode m, double g, double rho_light, double rho_heavy) {
+  return m == GravityMode::modified ? g * (1.0 - rho_light / rho_heavy) : g;
+}
+
 namespace {
 
 double sphere_mass(double density, double radius) {
@@ -81,11 +87,9 @@ DerivedQuantities derive_shear(const Case& c) {
       ? static_cast<long long>(std::floor(sc.geometry.box_x / sc.geometry.fin_spacing + 1e-9)) : 0;
   q.wall_particles = 2 * (per_row_x * per_row_z + fins * per_row_z);
   q.skin = sc.time.skin;
-  const double g = sc.gravity.g;
-  const double rho_l = bed.density;
-  const double rho_h = c.materials.at(sc.particles.intruder_material).density;
-  q.bed_gravity = sc.gravity.mode == GravityMode::full ? g : 0.0;
-  q.intruder_gravity = sc.gravity.mode == GravityMode::modified ? g * (1.0 - rho_l / rho_h) : g;
+  q.bed_gravity = bed_gravity(sc.gravity.mode, sc.gravity.g);
+  q.intruder_gravity = intruder_gravity(sc.gravity.mode, sc.gravity.g, bed.density,
+                                        c.materials.at(sc.particles.intruder_material).density);
   return q;
 }
 
@@ -160,6 +164,8 @@ std::string describe(const Case& c, const DerivedQuantities& q) {
     row("bed particles (estimate, phi 0.6)", static_cast<double>(q.estimated_bed_particles), "");
     row("wall particles", static_cast<double>(q.wall_particles), "");
     row("neighbour skin", q.skin, "m");
+    row("production gravity, intruders", q.intruder_gravity, "m/s^2");
+    row("production gravity, bed", q.bed_gravity, "m/s^2");
   } else {
     row("relative normal speed", q.relative_speed, "m/s");
     row("duration", q.collision_duration, "s");

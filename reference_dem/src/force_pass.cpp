@@ -1,4 +1,4 @@
-// The SPEC §4 force pass. The Verlet list is one flat stream of pairs,
+// The design §4 force pass. The Verlet list is one flat stream of pairs,
 // processed in blocks of kBlock: (1) a filter tests every pair for overlap
 // and packs the block positions of those in contact; (2) a gather copies the
 // contacts' geometry, kinematics, coefficients and history into block-local

@@ -1,4 +1,4 @@
-// Piston compaction and the shear protocol of SPEC §3.
+// Piston compaction and the shear protocol of design §3.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

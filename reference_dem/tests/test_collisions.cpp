@@ -1,4 +1,4 @@
-// Head-on binary impacts against Hertz theory (SPEC §9) and the nominal
+// Head-on binary impacts against Hertz theory (design §9) and the nominal
 // restitution, for identical and dissimilar spheres.
 #include <gtest/gtest.h>
 

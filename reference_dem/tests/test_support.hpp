@@ -17,7 +17,7 @@ inline constexpr double kLimestoneDensity = 2500.0;
 
 inline double sphere_mass(double r, double rho) { return 4.0 / 3.0 * law::kPi * r * r * r * rho; }
 
-// Hertz theory for a head-on impact at relative speed v (SPEC §9).
+// Hertz theory for a head-on impact at relative speed v (design §9).
 struct Hertz {
   double t_c, delta_max, f_max;
 };

@@ -1,4 +1,4 @@
-// Cross-engine agreement (SPEC §8.5): every pair of engines, every case they
+// Cross-engine agreement (design §8.5): every pair of engines, every case they
 // both ran healthily, every listed observable. Inconclusive when no case is
 // shared; otherwise the fraction of agreeing cases decides.
 #include <algorithm>

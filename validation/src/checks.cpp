@@ -1,4 +1,4 @@
-// The paper's claims (SPEC §8) evaluated per engine: which runs enter (the
+// The paper's claims (design §8) evaluated per engine: which runs enter (the
 // healthy ones), the order of the checks, and the suite's totals. The checks
 // themselves live in check_*.cpp; the verdict rule in verdict.cpp.
 #include "dembench/validation/checks.hpp"

@@ -111,7 +111,7 @@ std::string excluded_html(const SuiteResult& suite) {
     return h.str();
   }
   h << fmt::format("<p>{} run(s) were left out of every claim: a run enters only when its "
-                   "health was judged and found healthy (SPEC §7).</p>\n",
+                   "health was judged and found healthy (design §7).</p>\n",
                    excluded.size())
     << "<table><tr><th>engine</th><th>case</th><th>reasons</th></tr>\n";
   for (const auto* x : excluded) {

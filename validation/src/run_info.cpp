@@ -51,11 +51,14 @@ RunInfo run_info(const Trajectory& t, const Case& c) {
 void fill_gravity(RunInfo& r) {
   if (r.gravity_mode.empty()) r.gravity_mode = r.full_gravity ? "full" : "modified";
   r.full_gravity = r.gravity_mode == "full";
-  if (!std::isfinite(r.bed_gravity)) r.bed_gravity = r.full_gravity ? r.g : 0.0;
-  if (!std::isfinite(r.intruder_gravity)) {
-    const bool net = r.gravity_mode == "modified" && r.rho_heavy > 0.0 && r.rho_light > 0.0;
-    r.intruder_gravity = net ? r.g * (1.0 - r.rho_light / r.rho_heavy) : r.g;
-  }
+  const GravityMode m = r.full_gravity ? GravityMode::full
+                        : r.gravity_mode == "intruder_weight" ? GravityMode::intruder_weight
+                                                              : GravityMode::modified;
+  if (!std::isfinite(r.bed_gravity)) r.bed_gravity = bed_gravity(m, r.g);
+  // Without both densities the net factor is unknown: the full weight then.
+  const bool densities = r.rho_heavy > 0.0 && r.rho_light > 0.0;
+  if (!std::isfinite(r.intruder_gravity))
+    r.intruder_gravity = densities ? intruder_gravity(m, r.g, r.rho_light, r.rho_heavy) : r.g;
 }
 
 RunInfo run_info(const Trajectory& t) {

@@ -1,4 +1,4 @@
-// The one verdict rule of SPEC §8, used by every check: a claim is judged on
+// The one verdict rule of design §8, used by every check: a claim is judged on
 // the 95 % interval of what it measures, never on the point estimate, so a
 // fit the data cannot determine can neither pass nor fail.
 #include <cmath>

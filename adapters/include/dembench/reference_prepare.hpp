@@ -1,5 +1,5 @@
 #pragma once
-// The shared initial state of a shear case (SPEC §3), built by reference_dem:
+// The shared initial state of a shear case (design §3), built by reference_dem:
 // walls with fins, a loose random packing, piston compaction. Every engine
 // starts shearing from this state.
 #include "dembench/case.hpp"

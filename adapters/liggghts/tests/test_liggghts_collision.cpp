@@ -1,7 +1,7 @@
 // Binary collisions through the whole adapter (deck, real /usr/bin/liggghts,
-// converter) against Hertz theory (SPEC §9), the nominal restitution, and —
+// converter) against Hertz theory (design §9), the nominal restitution, and —
 // when this build's reference engine runs — reference_dem, which implements
-// the same law and integrator (SPEC §4).
+// the same law and integrator (design §4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,7 +118,7 @@ TEST_P(LiggghtsCollision, AgreesWithHertzTheoryAndNominalRestitution) {
               GetParam(), e, c.contact.restitution, o.contact_time, o.contact_time / t.tc,
               o.max_overlap / t.delta_max, o.dt);
   // Contact time: Hertz's for e = 1; LIGGGHTS's unclamped normal force
-  // lengthens it by ~1 % at e = 0.9 and ~9 % at e = 0.5 (ENGINES.md).
+  // lengthens it by ~1 % at e = 0.9 and ~9 % at e = 0.5.
   if (c.contact.restitution == 1.0) {
     EXPECT_NEAR(o.contact_time, t.tc, 0.01 * t.tc);
     EXPECT_NEAR(o.max_overlap, t.delta_max, 0.01 * t.delta_max);

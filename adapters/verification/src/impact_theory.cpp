@@ -24,7 +24,7 @@ ImpactTheory impact_theory(const Case& c) {
   t.i_b = 0.4 * t.m_b * t.r_b * t.r_b;
   t.y_eff = effective_youngs(ma, mb, c.contact.stiffness_scale);
   t.r_eff = t.r_a * t.r_b / (t.r_a + t.r_b);
-  // SPEC §4: a frozen wall particle keeps its own mass in m*.
+  // design §4: a frozen wall particle keeps its own mass in m*.
   t.m_eff = t.m_a * t.m_b / (t.m_a + t.m_b);
   t.mu = pair_friction(ma, mb);
   t.e = c.contact.restitution;
@@ -33,7 +33,7 @@ ImpactTheory impact_theory(const Case& c) {
   t.v_n0 = col.a.velocity.x() - vb.x();
   t.slip0 = col.a.velocity.y() - vb.y() + t.r_a * col.a.angular_velocity.z() + t.r_b * wb.z();
 
-  // Hertz: delta_max, F_max, t_c of SPEC §9 (Johnson 1985, §11.1).
+  // Hertz: delta_max, F_max, t_c of design §9 (Johnson 1985, §11.1).
   const double v = t.v_n0;
   t.delta_max = std::pow(15.0 * t.m_eff * v * v / (16.0 * t.y_eff * std::sqrt(t.r_eff)), 0.4);
   t.force_max = 4.0 / 3.0 * t.y_eff * std::sqrt(t.r_eff) * std::pow(t.delta_max, 1.5);

@@ -1,5 +1,5 @@
 #pragma once
-// Binary-collision cases built in code (SPEC §9 materials) and the two
+// Binary-collision cases built in code (design §9 materials) and the two
 // measurements every collision test needs, taken from the common trajectory.
 #include <cmath>
 #include <string>
@@ -74,7 +74,7 @@ inline CollisionMeasure measure_collision(const Trajectory& t) {
   return m;
 }
 
-// Hertz contact time for the normal approach speed of a case (SPEC §9).
+// Hertz contact time for the normal approach speed of a case (design §9).
 inline double hertz_time(const Case& c) {
   const auto& col = c.collision;
   const Material& ma = c.materials.at(col.a.material);

@@ -1,4 +1,4 @@
-// Binary collisions through the adapter against the real YADE (SPEC §9):
+// Binary collisions through the adapter against the real YADE (design §9):
 // restitution against the nominal e, contact time against Hertz theory (and
 // reference_dem where it runs), gross sliding in an oblique impact.
 #include <gtest/gtest.h>

@@ -29,6 +29,10 @@ enum class Boundary { constant_pressure, constant_volume };
 //   full            every free particle feels its full weight.
 enum class GravityMode { modified, intruder_weight, full };
 const char* to_string(GravityMode m);
+// The production accelerations along -y of each kind under a mode: the one
+// formula behind DerivedQuantities::bed_gravity and intruder_gravity.
+double bed_gravity(GravityMode m, double g);
+double intruder_gravity(GravityMode m, double g, double rho_light, double rho_heavy);
 
 // The contact law is design §4; only its parameters vary between cases.
 struct ContactSettings {

@@ -1,5 +1,5 @@
 #pragma once
-// The common trajectory (SPEC §6), in memory and on disk. Schema document:
+// The common trajectory (design §6), in memory and on disk. Schema document:
 // docs/trajectory_schema.md. Every engine's output is converted into this;
 // the extractor reads nothing else.
 #include <array>

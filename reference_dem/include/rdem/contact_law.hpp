@@ -1,5 +1,5 @@
 #pragma once
-// The common contact law (SPEC §4), written as the small pieces LIGGGHTS
+// The common contact law (design §4), written as the small pieces LIGGGHTS
 // composes (normal_model_hertz.h, tangential_model_history.h,
 // surface_model_default.h). Each piece is inline so the force kernel is one
 // loop the compiler can see through; each is unit-tested on its own.
@@ -29,7 +29,7 @@ inline double damping_beta(double restitution) {
 inline double effective_radius(double r_i, double r_j) { return r_i * r_j / (r_i + r_j); }
 
 // LIGGGHTS (pair_gran_base.h): a frozen partner contributes no inertia, so
-// m* is the free body's own mass. (SPEC §4 says the opposite; the source wins.)
+// m* is the free body's own mass. (design §4 says the opposite; the source wins.)
 inline double effective_mass(double m_i, double m_j, bool frozen_i, bool frozen_j) {
   if (frozen_j) return m_i;
   if (frozen_i) return m_j;

@@ -1,5 +1,5 @@
 #pragma once
-// The plane shear cell of SPEC §3: building the walls and the loose packing,
+// The plane shear cell of design §3: building the walls and the loose packing,
 // piston compaction, and the shear protocol (pre-shear, production). The
 // library knows nothing of files: output goes through the callbacks below.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // The time-stepping core: packed particle records, a Verlet list built from
-// cell lists and carrying the shear history in its slots, the SPEC §4 force
+// cell lists and carrying the shear history in its slots, the design §4 force
 // kernel in vectorised blocks, velocity-Verlet as LIGGGHTS fix nve/sphere,
 // and the shear cell's boundary bodies (frozen bottom wall, rigid top wall).
 // Sources: simulation.cpp (set-up, accessors), integrate.cpp, rebuild.cpp,

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's claims as checks (SPEC §8), run per engine over a set of runs,
+// The paper's claims as checks (design §8), run per engine over a set of runs,
 // plus cross-engine agreement. A failed claim is a finding, not an error:
 // only bad input throws.
 //
@@ -77,7 +77,7 @@ struct FixedInertia {
   PowerLawFit traditional;
 };
 
-// A run left out of every claim, and why (its health, SPEC §7).
+// A run left out of every claim, and why (its health, design §7).
 struct ExcludedRun {
   std::size_t run = 0;  // index into the input
   std::string engine, case_name, source;

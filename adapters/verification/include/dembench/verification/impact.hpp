@@ -10,13 +10,13 @@
 namespace dembench::verification {
 
 struct ImpactTheory {
-  // Pair properties (SPEC §4 mixing rules; a wall is a fixed body).
+  // Pair properties (design §4 mixing rules; a wall is a fixed body).
   double y_eff = 0, r_eff = 0, m_eff = 0, mu = 0, e = 0;
   double m_a = 0, m_b = 0, i_a = 0, i_b = 0, r_a = 0, r_b = 0;
   bool b_fixed = false;
   double v_n0 = 0;    // approach speed along the normal, > 0
   double slip0 = 0;   // initial slip of the contact point, m/s
-  // Hertz (SPEC §9); exact for e = 1 only.
+  // Hertz (design §9); exact for e = 1 only.
   double delta_max = 0, force_max = 0, contact_time = 0;
   // Maw et al.'s scale of tangential effects: mu (1 + e) v_n0.
   double maw_scale = 0;

@@ -71,11 +71,9 @@ double steady_start(const FrameSeries& fs, const WallSeries& ws, const ExtractOp
     t_start = std::max(t_start, times[std::min(v.size() - 1, drop * len)]);
     dropped = std::max(dropped, drop);
   };
-  std::vector<double> gap(fs.time.size());
-  for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = fs.top[i] - fs.bottom[i];
   cut(fs.shear_rate, fs.time);
   cut(fs.phi, fs.time);
-  cut(gap, fs.time);
+  cut(fs.gap(), fs.time);
   if (!ws.time.empty()) cut(ws.p_mean, ws.time);
   win.dropped_blocks = static_cast<long long>(dropped);
   return t_start;

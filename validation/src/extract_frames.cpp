@@ -152,6 +152,12 @@ void FrameSeries::erase_front(std::size_t count) {
     trim(*v);
 }
 
+std::vector<double> FrameSeries::gap() const {
+  std::vector<double> g(time.size());
+  for (std::size_t k = 0; k < g.size(); ++k) g[k] = top[k] - bottom[k];
+  return g;
+}
+
 FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) {
   const Trajectory& t = c.t;
   const auto& rad = t.particles.radius;

@@ -47,10 +47,8 @@ RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSe
 
   // A gap (or, at constant volume, a pressure) still trending over the
   // window means the bed has not reached its steady state.
-  std::vector<double> gap(fs.time.size());
-  for (std::size_t k = 0; k < gap.size(); ++k) gap[k] = fs.top[k] - fs.bottom[k];
   const Drift drift = r.constant_volume ? relative_drift(ws.time, ws.p_mean)
-                                        : relative_drift(fs.time, gap);
+                                        : relative_drift(fs.time, fs.gap());
   h.gap_drift = drift.value;
   h.gap_drift_err = drift.error;
   const double bound = r.constant_volume ? h.pressure_tolerance : h.gap_drift_max;

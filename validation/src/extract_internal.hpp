@@ -22,6 +22,7 @@ struct FrameSeries {
   std::vector<double> shear_rate, shear_rate_local, phi, z, intruder_clearance;
   std::vector<double> max_overlap;      // largest contact overlap of the frame, in d
   void erase_front(std::size_t count);
+  [[nodiscard]] std::vector<double> gap() const;  // top - bottom per frame, m
 };
 
 struct FrameContext {

@@ -19,9 +19,7 @@ struct Track {
 };
 
 std::vector<Track> scaled_tracks(const FrameContext& c, const FrameSeries& fs) {
-  double gap = 0.0;
-  for (std::size_t k = 0; k < fs.time.size(); ++k) gap += fs.top[k] - fs.bottom[k];
-  gap /= static_cast<double>(fs.time.size());
+  const double gap = mean_of(fs.gap());
   const double exclusion = c.opt.wall_exclusion_d * c.d;
   std::vector<Track> tracks(c.groups.intruder.size());
   for (std::size_t k = 0; k < fs.time.size(); ++k) {

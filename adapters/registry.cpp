@@ -24,4 +24,12 @@ std::unique_ptr<Engine> make_engine(const std::string& name) {
   throw EngineError(fmt::format("Unknown engine '{}'; the registered engines are: {}.", name, known));
 }
 
+Capabilities engine_capabilities(const std::string& name) { return make_engine(name)->capabilities(); }
+
+std::string reference_engine_name() {
+  for (const auto& info : engine_registry())
+    if (info.factory()->capabilities().reference_baseline) return info.name;
+  return {};
+}
+
 }  // namespace dembench

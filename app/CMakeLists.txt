@@ -11,7 +11,9 @@ add_library(dembench_cli STATIC
   cmd_bench.cpp
   cmd_campaign.cpp
   campaign_layout.cpp
+  campaign_job.cpp
   campaign_runner.cpp
+  job_log.cpp
   campaign_slurm.cpp
   bench_runner.cpp
   engine_list.cpp
@@ -51,6 +53,10 @@ if(DEMBENCH_BUILD_TESTS)
   target_compile_definitions(campaign_runner_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
   add_dependencies(campaign_runner_tests dembench)
 
+  dembench_add_test(campaign_job_tests unit
+    SOURCES tests/test_campaign_job.cpp
+    LIBS dembench_cli)
+  target_compile_definitions(campaign_job_tests PRIVATE DEMBENCH_SOURCE_DIR="${DEMBENCH_SOURCE_DIR}")
   dembench_add_test(bench_tests unit
     SOURCES tests/test_bench.cpp
     LIBS dembench_cli)

@@ -87,9 +87,11 @@ nlohmann::json environment(const BenchOptions& o) {
 }  // namespace
 
 void summarise(BenchResult& r) {
+  // Ratios to the engine that declares itself the reference baseline.
+  const std::string baseline = reference_engine_name();
   std::map<long long, double> reference;
   for (const auto& p : r.points)
-    if (p.engine == "reference") reference[p.n] = p.particle_steps_per_second;
+    if (p.engine == baseline) reference[p.n] = p.particle_steps_per_second;
   std::map<std::string, std::vector<std::pair<double, double>>> log_points;
   for (auto& p : r.points) {
     p.ratio_to_reference = reference.count(p.n) != 0 && reference[p.n] > 0
@@ -134,6 +136,8 @@ BenchResult run_bench(const BenchOptions& o) {
     if (!a.found || !a.runnable)
       throw EngineError(fmt::format("Engine '{}' cannot be benchmarked: {}", engine_name,
                                     a.found ? "its adapter cannot run cases in this build." : a.reason));
+    // Refused before any run, not after the first sizes.
+    check_supported(engine->capabilities(), tile_case);
   }
   for (const long long target : o.sizes) {
     // Tiles kx by kz, as square as the target allows.
@@ -157,7 +161,7 @@ BenchResult run_bench(const BenchOptions& o) {
         auto engine = make_engine(engine_name);
         RunOptions ro;
         ro.threads = o.threads;
-        ro.ranks = engine_name == "liggghts" ? o.ranks : 1;
+        ro.ranks = engine->capabilities().ranks_for(o.ranks);
         ro.write_output = false;
         ro.max_steps = o.steps;
         ro.timeout = std::chrono::seconds(o.timeout_seconds);
@@ -246,21 +250,25 @@ std::vector<std::string> check_against_baseline(const BenchResult& r, const nloh
     if (v.first > bound)
       failures.push_back(fmt::format("{}: cost per step grows as N^{:.3f}, above the bound {:.3f}.", e, v.first, bound));
   }
-  if (b.contains("reference_over_liggghts")) {
-    const double base = b["reference_over_liggghts"].get<double>();
+  // Throughput ratios "A_over_B": engine A's over engine B's in the same run,
+  // the engines named by the baseline file.
+  for (const auto& [key, value] : b.items()) {
+    const auto at = key.find("_over_");
+    if (at == std::string::npos || !value.is_number()) continue;
+    const std::string num = key.substr(0, at), den = key.substr(at + 6);
+    const double base = value.get<double>();
     const double tol = b.value("tolerance_fraction", 0.3);
-    std::map<long long, double> ref, lig;
+    std::map<long long, double> top, bottom;
     for (const auto& p : r.points) {
-      if (p.engine == "reference") ref[p.n] = p.particle_steps_per_second;
-      if (p.engine == "liggghts") lig[p.n] = p.particle_steps_per_second;
+      if (p.engine == num) top[p.n] = p.particle_steps_per_second;
+      if (p.engine == den) bottom[p.n] = p.particle_steps_per_second;
     }
-    for (const auto& [n, v] : ref) {
-      if (lig.count(n) == 0) continue;
-      const double ratio = v / lig[n];
+    for (const auto& [n, v] : top) {
+      if (bottom.count(n) == 0) continue;
+      const double ratio = v / bottom[n];
       if (ratio < (1.0 - tol) * base)
-        failures.push_back(fmt::format(
-            "N = {}: reference_dem runs {:.2f}x LIGGGHTS, more than {:.0f}% below the baseline's {:.2f}x.", n,
-            ratio, 100.0 * tol, base));
+        failures.push_back(fmt::format("N = {}: {} runs {:.2f}x {}, more than {:.0f}% below the baseline's {:.2f}x.",
+                                       n, num, ratio, den, 100.0 * tol, base));
     }
   }
   return failures;

@@ -31,6 +31,7 @@ std::string state_case_text(const CampaignJob& job) {
   set("gravity", "mode", "modified");
   if (auto* p = t["protocol"].as_table()) {
     p->erase("preshear_strain");
+    p->erase("max_preshear_strain");
     p->erase("max_strain");
     p->erase("stop_intruder_distance_d");
   }
@@ -55,10 +56,14 @@ std::string read_file(const fs::path& file) {
   return ss.str();
 }
 
-void write_status(const JobPaths& p, const std::string& status, const std::string& case_sha256,
-                  const std::string& reason, double wall_seconds) {
-  nlohmann::json j{{"status", status}, {"case_sha256", case_sha256}, {"reason", reason},
-                   {"wall_seconds", wall_seconds}};
+void write_status(const JobPaths& p, const JobStatus& s) {
+  nlohmann::json j{{"status", s.status},
+                   {"case_sha256", s.case_sha256},
+                   {"run_case_sha256", s.run_case_sha256.empty() ? s.case_sha256 : s.run_case_sha256},
+                   {"reason", s.reason},
+                   {"wall_seconds", s.wall_seconds},
+                   {"extensions", s.extensions},
+                   {"preshear_strain", s.preshear_strain}};
   validation::write_text_atomically(p.status, j.dump(2) + "\n");
 }
 
@@ -67,7 +72,8 @@ bool is_complete(const JobPaths& p, const std::string& case_sha256) {
   try {
     const auto j = nlohmann::json::parse(read_file(p.status));
     if (j.value("status", "") != "done" || j.value("case_sha256", "") != case_sha256) return false;
-    return TrajectoryReader(p.trajectory).header().case_sha256 == case_sha256;
+    const std::string ran = j.value("run_case_sha256", case_sha256);
+    return TrajectoryReader(p.trajectory).header().case_sha256 == ran;
   } catch (const std::exception&) {
     return false;
   }

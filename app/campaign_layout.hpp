@@ -34,8 +34,18 @@ std::string read_file(const std::filesystem::path& file);
 
 // status.json of a (job, engine): written last, so its presence with the
 // job's hash means the trajectory and observables are complete.
-void write_status(const JobPaths& p, const std::string& status, const std::string& case_sha256,
-                  const std::string& reason, double wall_seconds);
+struct JobStatus {
+  std::string status;           // "done" or "failed"
+  std::string case_sha256;      // the job's case as declared
+  std::string run_case_sha256;  // the case the trajectory ran: differs once extended
+  std::string reason;
+  double wall_seconds = 0.0;    // all attempts together
+  int extensions = 0;           // automatic pre-shear extensions (docs/design.md §7)
+  double preshear_strain = 0.0; // of the last attempt
+};
+void write_status(const JobPaths& p, const JobStatus& s);
+// Complete: status "done" for this declared case, and the trajectory is the
+// one that status names.
 bool is_complete(const JobPaths& p, const std::string& case_sha256);
 
 }  // namespace dembench::cli

@@ -20,7 +20,9 @@
 #include <set>
 #include <thread>
 
+#include "campaign_job.hpp"
 #include "campaign_layout.hpp"
+#include "job_log.hpp"
 #include "dembench/validation/observables.hpp"
 #include "dembench/campaign.hpp"
 #include "dembench/engine.hpp"
@@ -62,55 +64,6 @@ class FolderLock {
  private:
   int fd_ = -1;
 };
-
-// The last "t = X / Y s" a job's progress line wrote, for the live display.
-std::string progress_of(const fs::path& log) {
-  std::error_code ec;
-  const auto size = fs::file_size(log, ec);
-  if (ec || size == 0) return "starting";
-  std::ifstream in(log, std::ios::binary);
-  const std::streamoff tail = std::min<std::streamoff>(static_cast<std::streamoff>(size), 400);
-  in.seekg(-tail, std::ios::end);
-  std::string text(static_cast<std::size_t>(tail), '\0');
-  in.read(text.data(), tail);
-  static const std::regex re(R"(([A-Za-z-]+) +t = ([0-9.eE+-]+) / ([0-9.eE+-]+) s)");
-  std::string last;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-    last = fmt::format("{} {}/{} s", (*it)[1].str(), (*it)[2].str(), (*it)[3].str());
-  return last.empty() ? "running" : last;
-}
-
-std::string last_error_line(const fs::path& log) {
-  const std::string tail = tail_lines(log, 40);
-  // The last dembench line says that the job failed; the engine's own error
-  // line (LIGGGHTS "ERROR: ...", a Python "...Error: ...") says why.
-  std::string found, cause;
-  for (std::size_t start = 0; start < tail.size();) {
-    const auto end = std::min(tail.find('\n', start), tail.size());
-    const std::string line = tail.substr(start, end - start);
-    if (const auto at = line.find("dembench:"); at != std::string::npos)
-      found = line.substr(at);
-    else if (line.rfind("ERROR", 0) == 0 || line.find("Error:") != std::string::npos)
-      cause = line;
-    start = end + 1;
-  }
-  if (!found.empty()) {
-    // EngineError's first line ends where its log tail begins.
-    const std::string lead = "; its last lines:";
-    if (found.size() >= lead.size() && found.compare(found.size() - lead.size(), lead.size(), lead) == 0)
-      found.replace(found.size() - lead.size(), lead.size(), ".");
-    return cause.empty() || found.find(cause) != std::string::npos ? found : found + " — " + cause;
-  }
-  if (!cause.empty()) return cause;
-  const auto lines = tail_lines(log, 3);
-  return lines.empty() ? "no output" : lines;
-}
-
-std::string describe_exit(const ProcessResult& r, int timeout) {
-  if (r.timed_out) return fmt::format("timed out after {} s", timeout);
-  if (r.signalled) return fmt::format("killed by signal {}", r.signal);
-  return fmt::format("exit status {}", r.exit_code);
-}
 
 // Runs tasks on `workers` threads, redrawing one status line meanwhile.
 class Pool {
@@ -212,7 +165,12 @@ std::string summary_markdown(const Campaign& camp, const std::vector<JobRecord>&
     md += fmt::format("| {} |", job.name);
     for (const auto& e : engines) {
       const JobRecord* r = table[job.name][e];
-      md += r == nullptr ? " - |" : fmt::format(" {} ({:.0f} s) |", r->status, r->wall_seconds);
+      if (r == nullptr) {
+        md += " - |";
+        continue;
+      }
+      const std::string ext = r->extensions > 0 ? fmt::format(", pre-shear extended {}x", r->extensions) : "";
+      md += fmt::format(" {} ({:.0f} s{}) |", r->status, r->wall_seconds, ext);
     }
     md += "\n";
   }
@@ -228,6 +186,123 @@ std::string summary_markdown(const Campaign& camp, const std::vector<JobRecord>&
 
 }  // namespace
 
+namespace {
+
+// Each job's case file, and the shared state each job starts from: one per
+// distinct state-defining case. Returns job -> state key, filling `states`
+// with key -> state case text.
+std::map<std::string, std::string> write_job_cases(const Campaign& camp, const CampaignLayout& layout,
+                                                   std::map<std::string, std::string>& states) {
+  std::map<std::string, std::string> job_state;
+  for (const auto& job : camp.jobs) {
+    const fs::path case_file = layout.job_case(job.name);
+    if (!fs::exists(case_file) || read_file(case_file) != job.spec.source_text)
+      validation::write_text_atomically(case_file, job.spec.source_text);
+    const std::string text = state_case_text(job);
+    const std::string key = state_key(text);
+    states[key] = text;
+    job_state[job.name] = key;
+  }
+  return job_state;
+}
+
+// Prepares every missing state; returns key -> failure reason.
+std::map<std::string, std::string> prepare_states(const std::map<std::string, std::string>& states,
+                                                  const CampaignLayout& layout, const CampaignOptions& o) {
+  std::vector<Task> prepare;
+  const std::string exe = o.executable.string();
+  for (const auto& [key, text] : states) {
+    const fs::path dir = layout.state_dir(key);
+    if (fs::exists(dir / "state.h5")) continue;
+    validation::write_text_atomically(dir / "case.toml", text);
+    Task t;
+    t.label = "state " + key;
+    t.log = dir / "prepare.log";
+    t.run = [exe, dir, o] {
+      fs::remove(dir / "prepare.log");
+      ProcessSpec spec;
+      spec.argv = {exe, "prepare", (dir / "case.toml").string(), "-o", (dir / "state.h5").string(),
+                   "--threads", std::to_string(o.threads)};
+      spec.log = dir / "prepare.log";
+      spec.timeout = std::chrono::seconds(o.timeout_seconds);
+      const auto r = run_process(spec);
+      if (r.exit_code == 0 && !r.timed_out && !r.signalled) return std::string();
+      return fmt::format("preparing the state {}: {}", describe_exit(r, o.timeout_seconds),
+                         last_error_line(spec.log));
+    };
+    prepare.push_back(std::move(t));
+  }
+  std::map<std::string, std::string> failure;
+  for (const auto& [label, reason] : Pool(std::move(prepare), o.parallel_jobs, "states").run())
+    if (!reason.empty()) failure[label.substr(6)] = reason;
+  return failure;
+}
+
+JobRecord record_of(const std::string& job, const std::string& engine, const JobStatus& s) {
+  return {job, engine, s.status, s.reason, s.wall_seconds, s.extensions};
+}
+
+// Runs every (job, engine) pair not complete from an earlier run.
+std::vector<JobRecord> run_jobs(const Campaign& camp, const CampaignLayout& layout,
+                                const std::map<std::string, std::string>& job_state,
+                                const std::map<std::string, std::string>& state_failure,
+                                const CampaignOptions& o) {
+  std::vector<JobRecord> records;
+  std::vector<Task> runs;
+  std::mutex records_mutex;
+  for (const auto& job : camp.jobs)
+    for (const auto& engine : o.engines) {
+      if (!job.runs_on(engine)) continue;  // outside the sweep's declared subset
+      const JobPaths p = layout.job(job.name, engine);
+      const std::string sha = job.spec.sha256();
+      const std::string& key = job_state.at(job.name);
+      if (is_complete(p, sha)) {
+        records.push_back({job.name, engine, "skipped", "complete from an earlier run", 0.0, 0});
+      } else if (!o.run) {
+        records.push_back({job.name, engine, "missing", "not run (--no-run)", 0.0, 0});
+      } else if (const auto f = state_failure.find(key); f != state_failure.end()) {
+        const JobStatus s{"failed", sha, sha, f->second, 0.0, 0, 0.0};
+        write_status(p, s);
+        records.push_back(record_of(job.name, engine, s));
+      } else {
+        JobRun run{o.executable, layout.job_case(job.name), layout.state_dir(key) / "state.h5", p,
+                   engine, o.threads, engine_capabilities(engine).ranks_for(o.ranks), o.timeout_seconds};
+        Task t;
+        t.label = job.name + "/" + engine;
+        t.log = p.log;
+        t.job = job.name;
+        t.engine = engine;
+        t.run = [run, name = job.name, &records, &records_mutex] {
+          const JobStatus s = run_job(run);
+          write_status(run.paths, s);
+          std::lock_guard lock(records_mutex);
+          records.push_back(record_of(name, run.engine, s));
+          return s.reason;
+        };
+        runs.push_back(std::move(t));
+      }
+    }
+  Pool(std::move(runs), o.parallel_jobs, "jobs").run();
+  std::sort(records.begin(), records.end(), [](const JobRecord& a, const JobRecord& b) {
+    return std::tie(a.job, a.engine) < std::tie(b.job, b.engine);
+  });
+  return records;
+}
+
+void write_summary(const Campaign& camp, const CampaignOptions& o, CampaignSummary& s) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& r : s.records) {
+    if (r.status == "failed") ++s.failed;
+    j.push_back({{"job", r.job}, {"engine", r.engine}, {"status", r.status}, {"reason", r.reason},
+                 {"wall_seconds", r.wall_seconds}, {"extensions", r.extensions}});
+  }
+  validation::write_text_atomically(o.out / "summary.json",
+                        nlohmann::json{{"campaign", camp.name}, {"jobs", j}}.dump(2) + "\n");
+  validation::write_text_atomically(o.out / "summary.md", summary_markdown(camp, s.records, o.engines));
+}
+
+}  // namespace
+
 CampaignSummary run_campaign(const CampaignOptions& o) {
   const Campaign camp = load_campaign(o.file);
   check_engines(o.engines);
@@ -239,133 +314,12 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
   const CampaignLayout layout{o.out};
   validation::write_text_atomically(o.out / "campaign.toml", read_file(o.file));
 
-  // Shared states: one per distinct state-defining case.
-  std::map<std::string, std::string> state_text;  // key -> case text
-  std::map<std::string, std::string> job_state;   // job -> key
-  for (const auto& job : camp.jobs) {
-    const fs::path case_file = layout.job_case(job.name);
-    if (!fs::exists(case_file) || read_file(case_file) != job.spec.source_text)
-      validation::write_text_atomically(case_file, job.spec.source_text);
-    const std::string text = state_case_text(job);
-    const std::string key = state_key(text);
-    state_text[key] = text;
-    job_state[job.name] = key;
-  }
-  const std::string exe = o.executable.string();
-  std::map<std::string, std::string> state_failure;
-  if (o.run) {
-    std::vector<Task> prepare;
-    for (const auto& [key, text] : state_text) {
-      const fs::path dir = layout.state_dir(key);
-      if (fs::exists(dir / "state.h5")) continue;
-      validation::write_text_atomically(dir / "case.toml", text);
-      Task t;
-      t.label = "state " + key;
-      t.log = dir / "prepare.log";
-      t.run = [exe, dir, o] {
-        fs::remove(dir / "prepare.log");
-        ProcessSpec spec;
-        spec.argv = {exe, "prepare", (dir / "case.toml").string(), "-o", (dir / "state.h5").string(),
-                     "--threads", std::to_string(o.threads)};
-        spec.log = dir / "prepare.log";
-        spec.timeout = std::chrono::seconds(o.timeout_seconds);
-        const auto r = run_process(spec);
-        if (r.exit_code == 0 && !r.timed_out && !r.signalled) return std::string();
-        return fmt::format("preparing the state {}: {}", describe_exit(r, o.timeout_seconds), last_error_line(spec.log));
-      };
-      prepare.push_back(std::move(t));
-    }
-    for (const auto& [label, reason] : Pool(std::move(prepare), o.parallel_jobs, "states").run())
-      if (!reason.empty()) state_failure[label.substr(6)] = reason;
-  }
-
-  std::vector<JobRecord> records;
-  std::vector<Task> runs;
-  std::mutex records_mutex;
-  for (const auto& job : camp.jobs)
-    for (const auto& engine : o.engines) {
-      if (!job.runs_on(engine)) continue;  // outside the sweep's declared subset
-      const JobPaths p = layout.job(job.name, engine);
-      const std::string sha = job.spec.sha256();
-      if (is_complete(p, sha)) {
-        records.push_back({job.name, engine, "skipped", "complete from an earlier run", 0.0});
-        continue;
-      }
-      const std::string key = job_state[job.name];
-      if (!o.run) {
-        records.push_back({job.name, engine, "missing", "not run (--no-run)", 0.0});
-        continue;
-      }
-      if (state_failure.count(key) != 0) {
-        records.push_back({job.name, engine, "failed", state_failure[key], 0.0});
-        write_status(p, "failed", sha, state_failure[key], 0.0);
-        continue;
-      }
-      Task t;
-      t.label = job.name + "/" + engine;
-      t.log = p.log;
-      t.job = job.name;
-      t.engine = engine;
-      const fs::path state = layout.state_dir(key) / "state.h5";
-      const fs::path case_file = layout.job_case(job.name);
-      t.run = [=, &records, &records_mutex] {
-        // Redo from scratch: nothing of an interrupted attempt is reused.
-        for (const auto& f : {p.trajectory, p.observables, p.status, p.log}) fs::remove(f);
-        fs::remove(fs::path(p.trajectory.string() + ".partial"));
-        fs::remove_all(p.work);
-        fs::create_directories(p.dir);
-        const auto start = std::chrono::steady_clock::now();
-        ProcessSpec spec;
-        spec.argv = {exe, "run", case_file.string(), "--engine", engine, "--state", state.string(),
-                     "-o", p.trajectory.string(), "--work-dir", p.work.string(),
-                     "--threads", std::to_string(o.threads), "--timeout", std::to_string(o.timeout_seconds)};
-        if (engine == "liggghts" && o.ranks > 1) {
-          spec.argv.push_back("--ranks");
-          spec.argv.push_back(std::to_string(o.ranks));
-        }
-        spec.log = p.log;
-        spec.timeout = std::chrono::seconds(o.timeout_seconds + 60);
-        std::string reason;
-        try {
-          auto r = run_process(spec);
-          if (r.exit_code != 0 || r.timed_out || r.signalled) {
-            reason = fmt::format("{}: {}", describe_exit(r, o.timeout_seconds), last_error_line(p.log));
-          } else {
-            ProcessSpec ex;
-            ex.argv = {exe, "extract", p.trajectory.string(), "-o", p.observables.string()};
-            ex.log = p.log;
-            ex.timeout = std::chrono::seconds(600);
-            r = run_process(ex);
-            if (r.exit_code != 0 || r.timed_out || r.signalled)
-              reason = fmt::format("extraction {}: {}", describe_exit(r, 600), last_error_line(p.log));
-          }
-        } catch (const std::exception& e) {
-          reason = e.what();
-        }
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        write_status(p, reason.empty() ? "done" : "failed", sha, reason, wall);
-        std::lock_guard lock(records_mutex);
-        records.push_back({job.name, engine, reason.empty() ? "done" : "failed", reason, wall});
-        return reason;
-      };
-      runs.push_back(std::move(t));
-    }
-  Pool(std::move(runs), o.parallel_jobs, "jobs").run();
-
+  std::map<std::string, std::string> states;
+  const auto job_state = write_job_cases(camp, layout, states);
+  const auto state_failure = o.run ? prepare_states(states, layout, o) : std::map<std::string, std::string>{};
   CampaignSummary s;
-  std::sort(records.begin(), records.end(), [](const JobRecord& a, const JobRecord& b) {
-    return std::tie(a.job, a.engine) < std::tie(b.job, b.engine);
-  });
-  s.records = records;
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& r : records) {
-    if (r.status == "failed") ++s.failed;
-    j.push_back({{"job", r.job}, {"engine", r.engine}, {"status", r.status}, {"reason", r.reason},
-                 {"wall_seconds", r.wall_seconds}});
-  }
-  validation::write_text_atomically(o.out / "summary.json",
-                        nlohmann::json{{"campaign", camp.name}, {"jobs", j}}.dump(2) + "\n");
-  validation::write_text_atomically(o.out / "summary.md", summary_markdown(camp, records, o.engines));
+  s.records = run_jobs(camp, layout, job_state, state_failure, o);
+  write_summary(camp, o, s);
 
   if (!validation::find_observables(o.out).empty()) {
     validation::ReportOptions ro;

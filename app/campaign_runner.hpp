@@ -35,6 +35,7 @@ struct JobRecord {
   std::string status;  // "done", "failed", "skipped" (done earlier), "missing" (not run)
   std::string reason;
   double wall_seconds = 0.0;
+  int extensions = 0;  // automatic pre-shear extensions (docs/design.md §7)
 };
 
 struct CampaignSummary {

@@ -4,9 +4,10 @@
 #include <fmt/format.h>
 
 #include "campaign_layout.hpp"
-#include "dembench/validation/observables.hpp"
+#include "dembench/adapter_support.hpp"
 #include "campaign_runner.hpp"
 #include "dembench/campaign.hpp"
+#include "dembench/engine.hpp"
 
 namespace dembench::cli {
 
@@ -16,16 +17,16 @@ fs::path emit_slurm(const CampaignOptions& o) {
   const Campaign camp = load_campaign(o.file);
   const CampaignLayout layout{fs::absolute(o.out)};
   const std::string exe = fs::absolute(o.executable).string();
-  validation::write_text_atomically(layout.root / "campaign.toml", read_file(o.file));
+  write_text_file_atomically(layout.root / "campaign.toml", read_file(o.file));
   std::map<std::string, std::string> states;
   std::string state_lines, run_lines;
   for (const auto& job : camp.jobs) {
-    validation::write_text_atomically(layout.job_case(job.name), job.spec.source_text);
+    write_text_file_atomically(layout.job_case(job.name), job.spec.source_text);
     const std::string text = state_case_text(job);
     const std::string key = state_key(text);
     if (states.emplace(key, text).second) {
       const fs::path dir = layout.state_dir(key);
-      validation::write_text_atomically(dir / "case.toml", text);
+      write_text_file_atomically(dir / "case.toml", text);
       state_lines += fmt::format("{} prepare {} -o {}\n", exe, (dir / "case.toml").string(),
                                  (dir / "state.h5").string());
     }
@@ -33,7 +34,8 @@ fs::path emit_slurm(const CampaignOptions& o) {
       if (!job.runs_on(engine)) continue;
       const JobPaths p = layout.job(job.name, engine);
       std::string ranks;
-      if (engine == "liggghts" && o.ranks > 1) ranks = fmt::format(" --ranks {}", o.ranks);
+      const int engine_ranks = engine_capabilities(engine).ranks_for(o.ranks);
+      if (engine_ranks > 1) ranks = fmt::format(" --ranks {}", engine_ranks);
       run_lines += fmt::format(
           "{exe} run {case} --engine {e} --state {state} -o {traj} --work-dir {work} --threads {t}{ranks} "
           "> {log} 2>&1 && {exe} extract {traj} -o {obs} >> {log} 2>&1\n",
@@ -45,8 +47,8 @@ fs::path emit_slurm(const CampaignOptions& o) {
     }
   }
   const fs::path dir = layout.root / "slurm";
-  validation::write_text_atomically(dir / "states.txt", state_lines);
-  validation::write_text_atomically(dir / "runs.txt", run_lines);
+  write_text_file_atomically(dir / "states.txt", state_lines);
+  write_text_file_atomically(dir / "runs.txt", run_lines);
   auto array_script = [&](const char* name, const char* list, std::size_t count, int cpus) {
     return fmt::format(
         "#!/bin/bash\n#SBATCH --job-name=dembench-{name}\n#SBATCH --array=1-{n}\n"
@@ -58,16 +60,16 @@ fs::path emit_slurm(const CampaignOptions& o) {
         fmt::arg("list", list));
   };
   const auto count_lines = [](const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); };
-  validation::write_text_atomically(dir / "states.sbatch", array_script("states", "states.txt", count_lines(state_lines), o.threads));
-  validation::write_text_atomically(dir / "runs.sbatch", array_script("runs", "runs.txt", count_lines(run_lines), std::max(o.threads, o.ranks)));
+  write_text_file_atomically(dir / "states.sbatch", array_script("states", "states.txt", count_lines(state_lines), o.threads));
+  write_text_file_atomically(dir / "runs.sbatch", array_script("runs", "runs.txt", count_lines(run_lines), std::max(o.threads, o.ranks)));
   std::string engines;
   for (const auto& e : o.engines) engines += (engines.empty() ? "" : ",") + e;
-  validation::write_text_atomically(dir / "report.sbatch",
+  write_text_file_atomically(dir / "report.sbatch",
                         fmt::format("#!/bin/bash\n#SBATCH --job-name=dembench-report\n#SBATCH --output={}/report.out\n"
                                     "{} campaign {} --engines {} -o {} --no-run\n",
                                     dir.string(), exe, (layout.root / "campaign.toml").string(), engines,
                                     layout.root.string()));
-  validation::write_text_atomically(dir / "submit.sh",
+  write_text_file_atomically(dir / "submit.sh",
                         fmt::format("#!/bin/bash\n# Submits the three stages with dependencies.\nset -euo pipefail\ncd {}\n"
                                     "s=$(sbatch --parsable states.sbatch)\n"
                                     "r=$(sbatch --parsable --dependency=afterok:$s runs.sbatch)\n"

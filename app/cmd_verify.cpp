@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "engine_list.hpp"
+#include "dembench/adapter_support.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
 #include "dembench/verification/suite.hpp"
@@ -36,8 +37,9 @@ void run_verify(const VerifyOptions& o) {
   const auto suite = verification::load_suite(criteria, root);
   auto engines = o.engines.empty() ? installed_engines("verify") : split_engine_list(o.engines);
   if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
-  // reference first, so the *_vs_reference criteria have their baseline.
-  std::stable_partition(engines.begin(), engines.end(), [](const auto& e) { return e == "reference"; });
+  // The reference baseline first, so the *_vs_reference criteria have it.
+  std::stable_partition(engines.begin(), engines.end(),
+                        [](const auto& e) { return engine_capabilities(e).reference_baseline; });
   fs::create_directories(o.out_dir);
   verification::RunSettings settings;
   settings.out_dir = o.out_dir;
@@ -49,12 +51,7 @@ void run_verify(const VerifyOptions& o) {
   verification::write_results_json(json, suite, results);
   const std::string table = verification::format_table(results);
   fmt::print("{}", table);
-  {
-    const fs::path txt = o.out_dir / "verification.txt";
-    const fs::path partial = txt.string() + ".partial";
-    std::ofstream(partial) << table;
-    fs::rename(partial, txt);
-  }
+  write_text_file_atomically(o.out_dir / "verification.txt", table);
   // The plots illustrate the table; without them the results still stand,
   // so a failure to draw them is reported, not fatal.
   if (o.plots) {

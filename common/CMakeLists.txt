@@ -1,5 +1,5 @@
 # dembench::common — the suite's shared types: errors, case files, the
-# trajectory format, the Engine interface and process launching.
+# trajectory format, the Engine interface, the run plan and process launching.
 add_library(dembench_common
   src/error.cpp
   src/case_math.cpp
@@ -16,6 +16,10 @@ add_library(dembench_common
   src/collision_state.cpp
   src/subprocess.cpp
   src/external_probe.cpp
+  src/capabilities.cpp
+  src/run_plan.cpp
+  src/run_plan_shear.cpp
+  src/adapter_support.cpp
 )
 add_library(dembench::common ALIAS dembench_common)
 target_include_directories(dembench_common PUBLIC
@@ -39,4 +43,8 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_subprocess.cpp
     LIBS dembench::common ${HDF5_C_LIBRARIES})
   target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  # The run plan and the capability check (issue #15): no engine needed.
+  dembench_add_test(run_plan_tests unit
+    SOURCES tests/test_run_plan.cpp
+    LIBS dembench::common)
 endif()

@@ -1,6 +1,10 @@
 add_library(dembench_adapter_liggghts
   liggghts_engine.cpp
   liggghts_input.cpp
+  liggghts_deck_head.cpp
+  liggghts_deck_fixes.cpp
+  liggghts_deck_output.cpp
+  liggghts_deck_stages.cpp
   liggghts_output.cpp
 )
 add_library(dembench::adapter_liggghts ALIAS dembench_adapter_liggghts)

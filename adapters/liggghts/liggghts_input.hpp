@@ -1,8 +1,10 @@
 #pragma once
 // The LIGGGHTS run of one case: the input deck, the read_data file, and the
 // facts about them that the converter needs afterwards (file names, output
-// intervals, which LIGGGHTS atom id is which particle). Internal to the
-// LIGGGHTS adapter; exposed as a header so the adapter's tests can reach it.
+// intervals, which LIGGGHTS atom id is which particle). Every number comes
+// from the suite's run plan (dembench/run_plan.hpp); this adapter only
+// writes it in LIGGGHTS's words. Internal to the LIGGGHTS adapter; exposed
+// as a header so the adapter's tests can reach it.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,11 +31,11 @@ struct AtomType {
   std::int32_t material = 0;  // index into ParticleTable::material_names
 };
 
-struct RunPlan {
+struct Deck {
   std::string deck;  // text of kDeckFile
   std::string data;  // text of kDataFile
   // The particle table as run: the state's, except that the top wall's
-  // density is set so that its mass is P A / g.
+  // density is set so that its mass is the plan's P A / g.
   ParticleTable particles;
   std::vector<AtomType> types;       // LIGGGHTS type t is types[t - 1]
   double dt = 0.0;
@@ -48,16 +50,8 @@ struct RunPlan {
 
 // Builds the deck and data file for `c` started from `state` (design §3-§4 for
 // shear cases, the two-body test of §9 for collision cases). Particle index i
-// of the state becomes LIGGGHTS atom id i + 1. Throws CaseError or
-// EngineError for a case/state this adapter cannot realise.
-RunPlan plan_run(const Case& c, const State& state, const RunOptions& options);
-
-// The wall surfaces that bound the gap h = top - bottom, for the linear
-// start profile, the strain clock and the intruder stop.
-struct WallPlanes {
-  double bottom = 0.0;  // top of the lowest bottom-wall sphere
-  double top = 0.0;     // underside of the highest top-wall sphere
-};
-WallPlanes wall_planes(const State& state);
+// of the state becomes LIGGGHTS atom id i + 1. Throws EngineError for a
+// case/state this adapter cannot realise.
+Deck make_deck(const Case& c, const State& state, const RunOptions& options);
 
 }  // namespace dembench::liggghts

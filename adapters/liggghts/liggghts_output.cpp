@@ -1,6 +1,6 @@
 // LIGGGHTS output formats: `dump custom` (one ITEM: block per frame),
 // `dump local` of compute pair/gran/local (19 columns), the wall file written
-// by `fix print`, and the log. Atom id k is particle index k - 1 (plan_run).
+// by `fix print`, and the log. Atom id k is particle index k - 1 (make_deck).
 // The deck keeps the suite's axes, so vectors pass through unchanged.
 #include "liggghts_output.hpp"
 
@@ -266,7 +266,7 @@ LogSummary parse_log(const std::filesystem::path& log) {
   return s;
 }
 
-void convert_output(const std::filesystem::path& run_dir, const RunPlan& plan,
+void convert_output(const std::filesystem::path& run_dir, const Deck& plan,
                     const TrajectoryHeader& header, const Box& box, const Timing& timing,
                     long long steps_run, const std::filesystem::path& out) {
   const auto n = plan.particles.size();

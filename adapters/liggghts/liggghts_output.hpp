@@ -29,7 +29,7 @@ LogSummary parse_log(const std::filesystem::path& log);
 // number of steps LIGGGHTS reports in all; output step s is run step
 // plan.output_offset + s. Every frame and wall sample up to the last step must
 // be present and complete, otherwise EngineError and no file is left behind.
-void convert_output(const std::filesystem::path& run_dir, const RunPlan& plan,
+void convert_output(const std::filesystem::path& run_dir, const Deck& plan,
                     const TrajectoryHeader& header, const Box& box, const Timing& timing,
                     long long steps_run, const std::filesystem::path& out);
 

@@ -4,13 +4,18 @@
 #include <chrono>
 #include <cmath>
 
+#include "dembench/adapter_support.hpp"
 #include "dembench/engine_factories.hpp"
 #include "dembench/error.hpp"
+#include "dembench/run_plan.hpp"
 #include "reference_mapping.hpp"
 #include "rdem/shear_cell.hpp"
 
 namespace dembench {
 namespace {
+
+// The name this engine is registered under (adapters/registry.cpp).
+constexpr const char* kEngineName = "reference";
 
 using Clock = std::chrono::steady_clock;
 
@@ -28,100 +33,75 @@ rdem::Hooks base_hooks(const RunOptions& o, Clock::time_point start) {
 }
 
 TrajectoryHeader header_for(const Case& c) {
-  TrajectoryHeader h;
-  h.engine = "reference";
-  h.engine_version = reference::engine_version();
-  h.case_name = c.name;
-  h.case_sha256 = c.sha256();
-  h.case_text = c.source_text;
-  h.wall_force_sampling = WallForceSampling::interval_mean;  // rdem::run_shear's wall hook
-  return h;
+  // rdem::run_shear_stages's wall hook gives interval means.
+  return trajectory_header(c, kEngineName, reference::engine_version(), WallForceSampling::interval_mean);
 }
 
-RunResult run_shear_case(const Case& c, const State& state, const std::filesystem::path& out,
-                         const RunOptions& o) {
-  const auto start = Clock::now();
-  const auto& sc = c.shear;
-  const DerivedQuantities q = derive(c);
-  rdem::Simulation sim(reference::shear_config(c, o.threads), reference::particles_from_state(state));
-  rdem::ShearRunSpec spec;
-  spec.top_velocity = sc.driving.top_velocity;
-  spec.constant_volume = sc.driving.boundary == Boundary::constant_volume;
-  // The accelerations come from derive(), as in every engine.
-  spec.production_gravity = {q.bed_gravity, q.intruder_gravity};
-  spec.preshear_strain = sc.protocol.preshear_strain;
-  spec.max_strain = sc.protocol.max_strain;
-  spec.stop_intruder_distance = sc.protocol.stop_intruder_distance;
-  spec.frame_interval = sc.output.frame_interval;
-  spec.wall_interval = sc.output.wall_interval;
-  spec.contacts = sc.output.contacts;
-  spec.max_steps = o.max_steps;
-
-  std::unique_ptr<TrajectoryWriter> writer;
-  if (o.write_output) {
-    Box box = state.box;
-    writer = std::make_unique<TrajectoryWriter>(out, header_for(c), box, state.particles);
-  }
-  rdem::Hooks hooks = base_hooks(o, start);
-  if (writer) {
-    hooks.frame = [&](const rdem::Simulation& s) {
-      const ContactList cl = reference::contacts_of(s);
-      writer->append_frame(reference::frame_of(s), sc.output.contacts ? &cl : nullptr);
-    };
-    hooks.wall = [&](const rdem::Simulation& s) { writer->append_walls(reference::wall_sample_of(s)); };
-  }
-  const auto setup_done = Clock::now();
-  const rdem::ShearRunResult r =
-      reference::translating_errors([&] { return rdem::run_shear(sim, spec, hooks); });
-  RunResult result;
-  result.timing.steps = r.steps;
-  result.timing.dt = q.dt;
-  result.timing.loop_seconds = r.loop_seconds;
+void finish(RunResult& result, TrajectoryWriter* writer, const std::filesystem::path& out, double dt, int threads,
+            Clock::time_point start, Clock::time_point setup_done) {
+  result.timing.dt = dt;
   result.timing.startup_seconds = std::chrono::duration<double>(setup_done - start).count();
-  result.timing.threads = o.threads;
+  result.timing.threads = threads;
   result.timing.ranks = 1;
   if (writer) {
     writer->set_timing(result.timing);
     writer->close();
     result.trajectory = out;
   }
+}
+
+RunResult run_shear_case(const Case& c, const State& state, const RunPlan& plan, const std::filesystem::path& out,
+                         const RunOptions& o) {
+  const auto start = Clock::now();
+  rdem::Simulation sim(reference::shear_config(plan, state.box, o.threads), reference::particles_from_state(state));
+  // The plan's start profile; rdem moves the walls itself.
+  for (std::size_t i = 0; i < state.particles.size(); ++i) {
+    const auto k = state.particles.kind[i];
+    if (k != ParticleKind::bed && k != ParticleKind::intruder) continue;
+    const Vec3& v = plan.velocity[i];
+    const Vec3& w = plan.angular_velocity[i];
+    sim.set_velocity(i, {v.x(), v.y(), v.z()}, {w.x(), w.y(), w.z()});
+  }
+  // With output asked for but turned off by a step cap, the trajectory holds
+  // the header, particles and timing but no frames, as LIGGGHTS's does.
+  std::unique_ptr<TrajectoryWriter> writer;
+  if (o.write_output) writer = std::make_unique<TrajectoryWriter>(out, header_for(c), state.box, state.particles);
+  rdem::Hooks hooks = base_hooks(o, start);
+  if (writer) {
+    hooks.frame = [&](const rdem::Simulation& s) {
+      const ContactList cl = reference::contacts_of(s);
+      writer->append_frame(reference::frame_of(s), plan.contacts ? &cl : nullptr);
+    };
+    hooks.wall = [&](const rdem::Simulation& s) { writer->append_walls(reference::wall_sample_of(s)); };
+  }
+  const auto setup_done = Clock::now();
+  const rdem::ShearRunResult r = reference::translating_errors(
+      [&] { return rdem::run_shear_stages(sim, reference::shear_stages(plan), hooks); });
+  RunResult result;
+  result.timing.steps = r.steps;
+  result.timing.loop_seconds = r.loop_seconds;
+  finish(result, writer.get(), out, plan.dt, o.threads, start, setup_done);
   return result;
 }
 
-RunResult run_collision_case(const Case& c, const State& given, const std::filesystem::path& out,
-                             const RunOptions& o) {
+RunResult run_collision_case(const Case& c, const State& state, const RunPlan& plan,
+                             const std::filesystem::path& out, const RunOptions& o) {
   const auto start = Clock::now();
-  const State state = given.frames.empty() ? make_collision_state(c) : given;
-  const DerivedQuantities q = derive(c);
-  rdem::Config cfg;
-  cfg.periodic_x = false;
-  cfg.periodic_z = false;
-  cfg.dt = q.dt;
-  double rmin = state.particles.radius[0];
-  for (double r : state.particles.radius) rmin = std::min(rmin, r);
-  cfg.skin = 0.1 * rmin;
-  cfg.restitution = c.contact.restitution;
-  cfg.materials = reference::materials(c);
-  cfg.threads = 1;
-  rdem::Simulation sim(cfg, reference::particles_from_state(state));
-  const auto steps = static_cast<long long>(std::ceil(q.collision_duration / q.dt));
-  const long long every =
-      c.collision.output_interval > 0.0
-          ? std::max<long long>(1, std::llround(c.collision.output_interval / q.dt))
-          : 1;
+  rdem::Simulation sim(reference::collision_config(plan), reference::particles_from_state(state));
   std::unique_ptr<TrajectoryWriter> writer;
   if (o.write_output) writer = std::make_unique<TrajectoryWriter>(out, header_for(c), state.box, state.particles);
   RunResult result;
   const auto setup_done = Clock::now();
   reference::translating_errors([&] {
     sim.setup();
-    if (writer) {
+    const bool frames = writer && plan.write_output;
+    if (frames && plan.initial_frame) {
       const ContactList cl = reference::contacts_of(sim);
       writer->append_frame(reference::frame_of(sim), &cl);
     }
-    const long long n = o.max_steps > 0 ? std::min(steps, o.max_steps) : steps;
+    const long long n = plan.production_steps;
     for (long long k = 1; k <= n; ++k) {
-      const bool out_now = writer && k % every == 0;
+      const bool out_now = frames && k % plan.frame_every == 0;
       const auto t0 = Clock::now();
       sim.step(out_now);
       result.timing.loop_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -133,21 +113,26 @@ RunResult run_collision_case(const Case& c, const State& given, const std::files
     result.timing.steps = n;
     return 0;
   });
-  result.timing.dt = q.dt;
-  result.timing.startup_seconds = std::chrono::duration<double>(setup_done - start).count();
-  result.timing.threads = 1;
-  result.timing.ranks = 1;
-  if (writer) {
-    writer->set_timing(result.timing);
-    writer->close();
-    result.trajectory = out;
-  }
+  finish(result, writer.get(), out, plan.dt, 1, start, setup_done);
   return result;
+}
+
+Capabilities reference_capabilities() {
+  Capabilities caps;
+  caps.engine = kEngineName;
+  caps.max_ranks = 1;
+  caps.max_threads = 256;  // rdem::Config::threads is clamped to 1..256
+  caps.reference_baseline = true;
+  caps.contact_laws = {"hertz tangential history"};  // design §4, as LIGGGHTS's
+  caps.case_kinds = {CaseKind::shear, CaseKind::collision};
+  caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};
+  caps.boundaries = {Boundary::constant_pressure, Boundary::constant_volume};
+  return caps;
 }
 
 class ReferenceEngine final : public Engine {
  public:
-  [[nodiscard]] std::string name() const override { return "reference"; }
+  [[nodiscard]] std::string name() const override { return kEngineName; }
   [[nodiscard]] Availability probe() const override {
     Availability a;
     a.found = true;
@@ -156,15 +141,20 @@ class ReferenceEngine final : public Engine {
     a.reason = "built in (reference_dem, in process)";
     return a;
   }
+  [[nodiscard]] Capabilities capabilities() const override { return reference_capabilities(); }
   RunResult run(const Case& c, const State& state, const std::filesystem::path& out,
                 const RunOptions& options) override {
-    if (c.kind == CaseKind::collision) return run_collision_case(c, state, out, options);
+    check_supported(capabilities(), c, options);
+    if (c.kind == CaseKind::collision) {
+      const State s = state.frames.empty() ? make_collision_state(c) : state;
+      return run_collision_case(c, s, make_run_plan(c, s, options), out, options);
+    }
     if (state.frames.size() != 1)
       throw EngineError(fmt::format(
           "reference_dem needs the shared initial state (one frame) to run shear case '{}'; got {} "
           "frames. Create it with 'dembench prepare'.",
           c.name, state.frames.size()));
-    return run_shear_case(c, state, out, options);
+    return run_shear_case(c, state, make_run_plan(c, state, options), out, options);
   }
 };
 

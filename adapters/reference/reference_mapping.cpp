@@ -28,12 +28,18 @@ int material_index(const Case& c, const std::string& name) {
                     fmt::format("material '{}' is not defined.", name)}});
 }
 
-std::vector<rdem::Material> materials(const Case& c) {
+namespace {
+
+std::vector<rdem::Material> to_rdem(const std::vector<PlanMaterial>& ms) {
   std::vector<rdem::Material> out;
-  for (const auto& [name, m] : c.materials)
-    out.push_back({m.youngs_modulus / c.contact.stiffness_scale, m.poisson_ratio, m.friction});
+  for (const auto& m : ms) out.push_back({m.youngs, m.poisson, m.friction});
   return out;
 }
+
+}  // namespace
+
+std::vector<rdem::Material> materials(const Case& c) { return to_rdem(plan_materials(c, material_names(c))); }
+std::vector<rdem::Material> materials(const RunPlan& plan) { return to_rdem(plan.materials); }
 
 rdem::Config shear_config(const Case& c, int threads) {
   const auto& sc = c.shear;
@@ -44,7 +50,7 @@ rdem::Config shear_config(const Case& c, int threads) {
   cfg.periodic_x = true;
   cfg.periodic_z = true;
   cfg.dt = q.dt;
-  cfg.skin = q.skin > 0.0 ? q.skin : 0.1 * sc.geometry.diameter;
+  cfg.skin = shear_skin(c);
   cfg.restitution = c.contact.restitution;
   cfg.materials = materials(c);
   // No gravity: the shear protocol sets the production's (run_shear).
@@ -55,6 +61,53 @@ rdem::Config shear_config(const Case& c, int threads) {
   cfg.top_mass = q.top_wall_mass;
   cfg.threads = threads;
   return cfg;
+}
+
+rdem::Config shear_config(const RunPlan& plan, const Box& box, int threads) {
+  rdem::Config cfg;
+  cfg.lx = box.lx;
+  cfg.lz = box.lz;
+  cfg.periodic_x = true;
+  cfg.periodic_z = true;
+  cfg.dt = plan.dt;
+  cfg.skin = plan.skin;
+  cfg.restitution = plan.restitution;
+  cfg.materials = materials(plan);
+  // Free under the load in both boundaries: a constant-volume gap is frozen
+  // only at the end of the pre-shear (design §3, run_shear_stages).
+  cfg.top_mode = rdem::TopWallMode::free_y;
+  cfg.top_load = plan.load;
+  cfg.top_mass = plan.top_wall_mass;
+  cfg.threads = threads;
+  return cfg;
+}
+
+rdem::Config collision_config(const RunPlan& plan) {
+  rdem::Config cfg;
+  cfg.periodic_x = false;
+  cfg.periodic_z = false;
+  cfg.dt = plan.dt;
+  cfg.skin = plan.skin;
+  cfg.restitution = plan.restitution;
+  cfg.materials = materials(plan);
+  cfg.threads = 1;
+  return cfg;
+}
+
+rdem::ShearStages shear_stages(const RunPlan& plan) {
+  rdem::ShearStages st;
+  st.top_velocity = plan.top_velocity;
+  st.constant_volume = plan.constant_volume;
+  st.production_gravity = {plan.bed_gravity, plan.intruder_gravity};
+  st.preshear_steps = plan.preshear_steps;
+  st.production_steps = plan.production_steps;
+  st.frame_every = plan.frame_every;
+  st.wall_every = plan.wall_every;
+  st.contacts = plan.contacts;
+  st.write = plan.write_output;
+  st.stop_enabled = plan.stop_height.has_value();
+  st.stop_height = plan.stop_height.value_or(0.0);
+  return st;
 }
 
 std::vector<rdem::ParticleInit> particles_from_state(const State& s) {

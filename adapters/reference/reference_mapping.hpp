@@ -5,6 +5,7 @@
 
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
+#include "dembench/run_plan.hpp"
 #include "dembench/trajectory.hpp"
 #include "rdem/shear_cell.hpp"
 #include "rdem/simulation.hpp"
@@ -13,15 +14,24 @@ namespace dembench::reference {
 
 std::string engine_version();
 
-// The case's materials in name order (the order of State::material_names),
-// with E divided by the case's stiffness scale.
+// The case's materials in name order (the order of State::material_names of
+// a prepared state), with E divided by the case's stiffness scale.
 std::vector<rdem::Material> materials(const Case& c);
+// The plan's materials (State::material_names order, already scaled).
+std::vector<rdem::Material> materials(const RunPlan& plan);
 std::vector<std::string> material_names(const Case& c);
 int material_index(const Case& c, const std::string& name);
 
 // Config of a shear case: periodic x and z, derived dt and skin, the load
-// P A on a top wall of mass P A / g.
+// P A on a top wall of mass P A / g (used by the state preparation).
 rdem::Config shear_config(const Case& c, int threads);
+// The same from a run plan: the box of the state, the plan's dt, skin,
+// materials, load and wall mass.
+rdem::Config shear_config(const RunPlan& plan, const Box& box, int threads);
+// The two-body config of a collision: no periodicity, the plan's dt and skin.
+rdem::Config collision_config(const RunPlan& plan);
+// The protocol of a shear plan in steps, for rdem::run_shear_stages.
+rdem::ShearStages shear_stages(const RunPlan& plan);
 
 // State rows -> rdem particles (input index = row).
 std::vector<rdem::ParticleInit> particles_from_state(const State& s);

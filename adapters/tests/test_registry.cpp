@@ -35,3 +35,37 @@ TEST(Registry, FindsYadeWithItsVersion) {
   EXPECT_TRUE(std::regex_search(a.version, std::regex(R"(^20[0-9]{2}\.)"))) << a.version;
   EXPECT_EQ(a.debian_package, "yade");
 }
+
+// Every engine declares what it can do under its own name; callers ask this,
+// never the name (issue #15).
+TEST(Registry, EveryEngineDeclaresItsCapabilities) {
+  int baselines = 0;
+  for (const auto& info : engine_registry()) {
+    const Capabilities caps = info.factory()->capabilities();
+    EXPECT_EQ(caps.engine, info.name);
+    EXPECT_GE(caps.max_ranks, 1) << info.name;
+    EXPECT_GE(caps.max_threads, 1) << info.name;
+    EXPECT_TRUE(caps.supports(CaseKind::shear)) << info.name;
+    EXPECT_TRUE(caps.supports(CaseKind::collision)) << info.name;
+    EXPECT_FALSE(caps.contact_laws.empty()) << info.name;
+    baselines += caps.reference_baseline ? 1 : 0;
+  }
+  EXPECT_EQ(baselines, 1);
+  EXPECT_EQ(reference_engine_name(), "reference");
+  EXPECT_GT(engine_capabilities("liggghts").max_ranks, 1);  // MPI
+  EXPECT_EQ(engine_capabilities("yade").max_ranks, 1);
+  EXPECT_THROW((void)engine_capabilities("gromacs"), EngineError);
+}
+
+TEST(Registry, ARunOnMoreRanksThanTheEngineHasIsRefusedBeforeItStarts) {
+  const Case c = load_case(std::string(DEMBENCH_SOURCE_DIR) + "/cases/verification/test1_glass.toml");
+  RunOptions o;
+  o.ranks = 2;
+  try {
+    (void)make_engine("reference")->run(c, make_collision_state(c), "/nonexistent/t.h5", o);
+    ADD_FAILURE() << "reference_dem accepted two MPI ranks";
+  } catch (const EngineError& e) {
+    EXPECT_NE(std::string(e.what()).find("'reference'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 MPI ranks"), std::string::npos) << e.what();
+  }
+}

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dembench/adapter_support.hpp"
 #include "dembench/engine_factories.hpp"
 #include "dembench/error.hpp"
 #include "dembench/subprocess.hpp"
@@ -23,23 +24,14 @@
 namespace dembench {
 namespace {
 
+// The name this engine is registered under (adapters/registry.cpp).
+constexpr const char* kEngineName = "yade";
+
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// Written to NAME.tmp, then renamed, so a reader never sees half a file.
-void write_text(const std::filesystem::path& p, const std::string& text) {
-  auto tmp = p;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out) throw EngineError(fmt::format("Cannot write {} for the YADE run.", p.string()));
-  }
-  std::filesystem::rename(tmp, p);
 }
 
 std::filesystem::path make_run_folder(const RunOptions& o) {
@@ -91,7 +83,7 @@ ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& f
 
 [[noreturn]] void fail_run(const ProcessResult& r, const yade::RunFiles& files, const RunOptions& o) {
   const std::string log = files.log.string();
-  const std::string tail = tail_lines(files.log, 25);
+  const std::string tail = log_tails({files.log});
   if (r.timed_out)
     throw EngineError(fmt::format("YADE did not finish within the timeout of {} s.", o.timeout.count()),
                       log, tail);
@@ -109,19 +101,33 @@ ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& f
   throw EngineError(fmt::format("YADE exited with status {}.", r.exit_code), log, tail);
 }
 
+Capabilities yade_capabilities() {
+  Capabilities caps;
+  caps.engine = kEngineName;
+  caps.max_ranks = 1;
+  caps.max_threads = 256;  // OpenMP (OMP_NUM_THREADS, yade -j)
+  caps.contact_laws = {"hertz-mindlin"};  // Law2_ScGeom_MindlinPhys_Mindlin; README.md, "Mapping"
+  caps.case_kinds = {CaseKind::shear, CaseKind::collision};
+  caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};
+  caps.boundaries = {Boundary::constant_pressure, Boundary::constant_volume};
+  return caps;
+}
+
 class YadeEngine final : public Engine {
  public:
-  [[nodiscard]] std::string name() const override { return "yade"; }
+  [[nodiscard]] std::string name() const override { return kEngineName; }
   [[nodiscard]] Availability probe() const override { return yade::probe(); }
+  [[nodiscard]] Capabilities capabilities() const override { return yade_capabilities(); }
 
   RunResult run(const Case& c, const State& state, const std::filesystem::path& out,
                 const RunOptions& options) override {
+    check_supported(capabilities(), c, options);
     const yade::Launcher launcher = yade::locate();
     const auto files = yade::RunFiles::in(make_run_folder(options));
     remove_stale(files);
     const nlohmann::json params = yade::make_driver_parameters(c, state, options, files, launcher.module_dir);
-    write_text(files.driver, yade::driver_source());
-    write_text(files.parameters, params.dump());
+    write_text_file_atomically(files.driver, yade::driver_source());
+    write_text_file_atomically(files.parameters, params.dump());
 
     ProcessSpec spec;
     spec.argv = yade::launch_argv(launcher, files.driver, files.parameters, options.threads);
@@ -140,7 +146,7 @@ class YadeEngine final : public Engine {
     std::error_code ec;
     if (!std::filesystem::exists(files.summary, ec))
       throw EngineError(fmt::format("YADE finished but wrote no run summary {}.", files.summary.string()),
-                        files.log.string(), tail_lines(files.log, 25));
+                        files.log.string(), log_tails({files.log}));
     const auto summary = nlohmann::json::parse(read_text(files.summary));
     RunResult result;
     result.log = files.log;
@@ -150,14 +156,10 @@ class YadeEngine final : public Engine {
     result.timing.startup_seconds = summary.at("startup_seconds").get<double>();
     result.timing.threads = summary.at("threads").get<int>();
     result.timing.ranks = 1;
-    if (!options.write_output) return result;
+    // The plan turns output off for benchmarks (a step cap) too.
+    if (!params["output"]["write"].get<bool>()) return result;
 
-    TrajectoryHeader header;
-    header.engine = "yade";
-    header.engine_version = summary.at("yade_version").get<std::string>();
-    header.case_name = c.name;
-    header.case_sha256 = c.sha256();
-    header.case_text = c.source_text;
+    const TrajectoryHeader header = trajectory_header(c, kEngineName, summary.at("yade_version").get<std::string>());
     result.timing = yade::convert_output(files.output, header, state.box, state.particles, out);
     result.trajectory = out;
     if (options.work_dir.empty()) std::filesystem::remove(files.output, ec);  // the log stays

@@ -1,7 +1,7 @@
 #pragma once
-// From a case and a state to the numbers the YADE driver needs: the whole
-// mapping of design §3-§4 onto YADE is decided here (README.md explains it),
-// the Python driver only carries it out.
+// From the suite's run plan (dembench/run_plan.hpp) to the YADE driver's
+// parameters: the mapping of design §3-§4 onto YADE is decided here
+// (README.md explains it), the Python driver only carries it out.
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -32,15 +32,6 @@ inline constexpr int kMaskFlowing = 0b101;
 inline constexpr int kMaskWallBottom = 0b011;
 inline constexpr int kMaskWallTop = 0b100;
 inline constexpr int kMaskAvoidSelf = 0b010;
-
-// The gap of a shear state, measured as reference_dem measures it: y_bottom
-// is the top of the bottom monolayer, y_top the underside of the top one.
-// The linear start profile, the strains and the stop criterion use it.
-struct WallPlanes {
-  double y_bottom = 0.0;
-  double y_top = 0.0;
-};
-WallPlanes measure_wall_planes(const State& state);
 
 // The driver's parameter document (see yade_driver.py for its use).
 nlohmann::json make_driver_parameters(const Case& c, const State& state, const RunOptions& options,

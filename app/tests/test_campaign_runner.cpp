@@ -152,3 +152,33 @@ TEST(CampaignRunner, EmitsSlurmArraysWithOneTaskPerJob) {
   EXPECT_NE(sb.str().find("#SBATCH --array=1-202"), std::string::npos) << sb.str();
   EXPECT_TRUE(fs::exists(out / "slurm/submit.sh"));
 }
+
+// The automatic extension (docs/design.md §7) end to end: the first attempt
+// is still dilating, so the job is run once more with the pre-shear
+// lengthened by one production length, keeps the settling attempt's
+// observables, and a rerun of the campaign skips the finished job.
+TEST(CampaignRunner, ASettlingRunIsExtendedOnceAndResumes) {
+  const fs::path out = fresh_dir("settling");
+  ProcessSpec spec;
+  spec.argv = campaign_argv(kData / "settling_campaign.toml", out);
+  spec.log = out.string() + ".log";
+  ASSERT_TRUE(run_process(spec).exit_code != 4) << tail_lines(spec.log, 30);
+  const fs::path job = out / "jobs/u-000/reference";
+  std::ifstream st(job / "status.json");
+  const auto status = nlohmann::json::parse(st);
+  EXPECT_EQ(status["status"], "done");
+  EXPECT_EQ(status["extensions"], 1);
+  EXPECT_DOUBLE_EQ(status["preshear_strain"].get<double>(), 1.5);
+  EXPECT_NE(status["case_sha256"], status["run_case_sha256"]);
+  std::ifstream first(job / "obs_attempt_1.json");
+  const auto settling = nlohmann::json::parse(first);
+  EXPECT_TRUE(settling["health"]["settling"].get<bool>());
+  EXPECT_FALSE(settling["health"]["healthy"].get<bool>());
+  ASSERT_TRUE(fs::exists(job / "case_extended_1.toml"));
+  std::ifstream last(job / "obs.json");
+  EXPECT_FALSE(nlohmann::json::parse(last)["health"]["settling"].get<bool>());
+  EXPECT_EQ(summary(out)["jobs"][0]["extensions"], 1);
+
+  ASSERT_TRUE(run_process(spec).exit_code != 4) << tail_lines(spec.log, 30);
+  EXPECT_EQ(summary(out)["jobs"][0]["status"], "skipped");
+}

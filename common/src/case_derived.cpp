@@ -7,6 +7,7 @@
 #include <set>
 
 #include "dembench/case.hpp"
+#include "dembench/run_plan.hpp"
 
 namespace dembench {
 
@@ -160,7 +161,8 @@ std::string describe(const Case& c, const DerivedQuantities& q) {
     row("nominal shear rate U / h", q.nominal_shear_rate, "1/s");
     row("pre-shear time", q.preshear_time, "s");
     row("production time (at most)", q.production_time_max, "s");
-    row("steps (pre-shear + production)", std::ceil((q.preshear_time + q.production_time_max) / q.dt), "");
+    row("steps (pre-shear + production)", static_cast<double>(steps_for(q.preshear_time, q.dt) +
+                                                                steps_for(q.production_time_max, q.dt)), "");
     row("bed particles (estimate, phi 0.6)", static_cast<double>(q.estimated_bed_particles), "");
     row("wall particles", static_cast<double>(q.wall_particles), "");
     row("neighbour skin", q.skin, "m");

@@ -112,6 +112,8 @@ void read_shear(detail::ParseContext& ctx, Section& root, Case& c) {
     p.compaction_ke_ratio = s.number_or("compaction_ke_ratio", 1e-6, detail::positive());
     p.preshear_strain = s.number_or("preshear_strain", 5.0, detail::non_negative());
     p.max_strain = s.number_or("max_strain", 50.0, detail::positive());
+    p.max_preshear_strain = s.number_or("max_preshear_strain", p.max_preshear_strain,
+                                        detail::non_negative());
     p.stop_intruder_distance = d * s.number_or("stop_intruder_distance_d", 2.0, detail::non_negative());
     s.finish();
   }

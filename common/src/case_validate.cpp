@@ -57,6 +57,10 @@ void validate_shear(const Case& c, ParseContext& ctx) {
   if (sc.protocol.preshear_strain >= sc.protocol.max_strain)
     ctx.add(ctx.line_of("protocol.preshear_strain"), "protocol.preshear_strain",
             "the pre-shear strain must be smaller than max_strain, or there is no production window.");
+  if (sc.protocol.max_preshear_strain < sc.protocol.preshear_strain)
+    ctx.add(ctx.line_of("protocol.max_preshear_strain"), "protocol.max_preshear_strain",
+            fmt::format("the most the pre-shear may be extended to ({}) is below the pre-shear "
+                        "itself ({}).", sc.protocol.max_preshear_strain, sc.protocol.preshear_strain));
 }
 
 void validate_collision(const Case& c, ParseContext& ctx) {

@@ -109,8 +109,6 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
   if (!(h > 0.0)) throw Error("rdem: the top wall lies below the bottom wall.");
   const double u = spec.top_velocity;
   const double rate = u / h;
-  ShearRunResult res;
-  res.gap = h;
   // Linear profile start: from rest the shear would stay localised for seconds.
   const auto pos = sim.positions();
   for (std::size_t i = 0; i < sim.size(); ++i) {
@@ -118,86 +116,96 @@ ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks&
     const double vx = rate * (pos[i][1] - gap.y_bottom);
     sim.set_velocity(i, {vx, 0.0, 0.0}, {0.0, 0.0, -0.5 * rate});
   }
+  const double dt = sim.config().dt;
+  const auto steps = [dt](double t) { return t > 0.0 ? std::max<long long>(1, std::llround(t / dt)) : 0LL; };
+  ShearStages st;
+  st.top_velocity = u;
+  st.constant_volume = spec.constant_volume;
+  st.production_gravity = spec.production_gravity;
+  st.preshear_steps = u != 0.0 ? steps(spec.preshear_strain / rate) : 0;
+  st.production_steps = u != 0.0 ? steps(std::max(0.0, spec.max_strain - spec.preshear_strain) / rate) : 0;
+  st.frame_every = steps(spec.frame_interval);
+  st.wall_every = steps(spec.wall_interval);
+  st.contacts = spec.contacts;
+  st.stop_enabled = spec.stop_intruder_distance > 0.0;
+  st.stop_height = gap.y_bottom + spec.stop_intruder_distance;
+  if (spec.max_steps > 0) {
+    // A step cap means a benchmark: loop timing only.
+    st.preshear_steps = std::min(st.preshear_steps, spec.max_steps);
+    st.production_steps = std::min(st.production_steps, spec.max_steps - st.preshear_steps);
+    st.write = false;
+  }
+  ShearRunResult res = run_shear_stages(sim, st, hooks);
+  res.gap = h;
+  return res;
+}
+
+namespace {
+
+// Pre-shear, no gravity, no output.
+void run_preshear(Simulation& sim, const ShearStages& st, const Hooks& hooks, ShearRunResult& res) {
+  ProgressTicker ticker(hooks, "pre-shear", static_cast<double>(st.preshear_steps) * sim.config().dt);
+  long long done = 0;
+  const long long chunk = 500;
+  while (done < st.preshear_steps) {
+    const long long n = std::min(chunk, st.preshear_steps - done);
+    timed_steps(sim, n, false, res.loop_seconds);
+    done += n;
+    res.steps += n;
+    ticker.tick(sim.time(), done);
+  }
+}
+
+bool intruder_below(const Simulation& sim, const std::vector<std::size_t>& intruders, double y) {
+  const auto p = sim.positions();
+  for (const std::size_t i : intruders)
+    if (p[i][1] < y) return true;
+  return false;
+}
+
+}  // namespace
+
+ShearRunResult run_shear_stages(Simulation& sim, const ShearStages& st, const Hooks& hooks) {
+  ShearRunResult res;
   const TopWallMode pressure_mode = sim.config().top_mode;
-  sim.set_top_wall(pressure_mode, u);
+  sim.set_top_wall(pressure_mode, st.top_velocity);
   sim.set_gravity(Gravity{});
   sim.setup();
-  const double dt = sim.config().dt;
-  const bool capped = spec.max_steps > 0;
-  auto steps_left = [&] { return capped ? spec.max_steps - res.steps : std::numeric_limits<long long>::max(); };
+  run_preshear(sim, st, hooks, res);
+  if (st.constant_volume) sim.set_top_wall(TopWallMode::fixed_y, st.top_velocity);
+  sim.set_gravity(st.production_gravity);
 
-  // Pre-shear, no gravity, no output.
-  const double t_pre = u != 0.0 ? spec.preshear_strain / rate : 0.0;
-  const auto pre_steps = static_cast<long long>(std::llround(t_pre / dt));
-  {
-    ProgressTicker ticker(hooks, "pre-shear", t_pre);
-    long long done = 0;
-    const long long chunk = 500;
-    while (done < pre_steps && steps_left() > 0) {
-      const long long n = std::min({chunk, pre_steps - done, steps_left()});
-      timed_steps(sim, n, false, res.loop_seconds);
-      done += n;
-      res.steps += n;
-      ticker.tick(sim.time(), done);
-    }
-  }
-  if (capped && steps_left() <= 0) {
-    res.end_reason = "max_steps";
-    res.end_time = sim.time();
-    return res;
-  }
-  if (spec.constant_volume) sim.set_top_wall(TopWallMode::fixed_y, u);
-  sim.set_gravity(spec.production_gravity);
-
-  // Production: output at the case's intervals, measured from its start.
+  // Production: output at the plan's intervals, counted from its start.
   res.production_start = sim.time();
-  const double t_prod = u != 0.0 ? std::max(0.0, spec.max_strain - spec.preshear_strain) / rate : 0.0;
-  const auto prod_steps = static_cast<long long>(std::llround(t_prod / dt));
-  const auto every = [dt](double interval) {
-    return interval > 0.0 ? std::max<long long>(1, std::llround(interval / dt)) : 0LL;
-  };
-  const long long frame_every = every(spec.frame_interval);
-  const long long wall_every = every(spec.wall_interval);
+  const long long frame_every = st.write ? st.frame_every : 0;
+  const long long wall_every = st.write ? st.wall_every : 0;
   std::vector<std::size_t> intruders;
   for (std::size_t i = 0; i < sim.size(); ++i)
     if (sim.intruder(i)) intruders.push_back(i);
-  const bool write = !capped;
   // Each wall sample is the mean force over the steps since the last one.
-  sim.set_wall_averaging(write && wall_every > 0);
-  ProgressTicker ticker(hooks, "production", t_prod);
+  sim.set_wall_averaging(wall_every > 0);
+  ProgressTicker ticker(hooks, "production", static_cast<double>(st.production_steps) * sim.config().dt);
   long long done = 0;
-  res.end_reason = "max_strain";
-  while (done < prod_steps) {
-    if (capped && steps_left() <= 0) {
-      res.end_reason = "max_steps";
-      break;
-    }
+  res.end_reason = st.write ? "max_strain" : "max_steps";
+  while (done < st.production_steps) {
     // Next event: a frame, a wall sample, an intruder check or the end.
-    long long next = prod_steps;
+    long long next = std::min(st.production_steps, done + 500);
     if (frame_every > 0) next = std::min(next, (done / frame_every + 1) * frame_every);
     if (wall_every > 0) next = std::min(next, (done / wall_every + 1) * wall_every);
-    next = std::min(next, done + 500);
-    long long n = next - done;
-    if (capped) n = std::min(n, steps_left());
-    const bool frame_due = write && frame_every > 0 && (done + n) % frame_every == 0;
-    timed_steps(sim, n, frame_due && spec.contacts, res.loop_seconds);
-    done += n;
+    const long long n = next - done;
+    const bool frame_due = frame_every > 0 && next % frame_every == 0;
+    timed_steps(sim, n, frame_due && st.contacts, res.loop_seconds);
+    done = next;
     res.steps += n;
-    if (write && frame_due && hooks.frame) hooks.frame(sim);
-    if (write && wall_every > 0 && done % wall_every == 0) {
+    if (frame_due && hooks.frame) hooks.frame(sim);
+    if (wall_every > 0 && done % wall_every == 0) {
       if (hooks.wall) hooks.wall(sim);
       sim.restart_wall_mean();
     }
     ticker.tick(sim.time() - res.production_start, done);
-    if (spec.stop_intruder_distance > 0.0 && !intruders.empty()) {
-      const auto p = sim.positions();
-      bool reached = false;
-      for (const std::size_t i : intruders)
-        reached = reached || p[i][1] - gap.y_bottom < spec.stop_intruder_distance;
-      if (reached) {
-        res.end_reason = "intruder_reached_bottom";
-        break;
-      }
+    if (st.stop_enabled && !intruders.empty() && intruder_below(sim, intruders, st.stop_height)) {
+      res.end_reason = "intruder_reached_bottom";
+      break;
     }
   }
   sim.set_wall_averaging(false);

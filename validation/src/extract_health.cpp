@@ -44,6 +44,7 @@ RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSe
   h.bottom_expected = (r.constant_volume ? h.top_measured : r.pressure_setpoint) + weight_per_area;
   if (!r.constant_volume) judge_pressure(h, "top", h.top_measured, h.top_expected);
   judge_pressure(h, "bottom", h.bottom_measured, h.bottom_expected);
+  const std::size_t load_reasons = h.reasons.size();
 
   // A gap (or, at constant volume, a pressure) still trending over the
   // window means the bed has not reached its steady state.
@@ -65,6 +66,9 @@ RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSe
         "The stationarity test dropped {} of {} blocks: the run is still changing at mid-window.",
         w.dropped_blocks, w.test_blocks));
   h.healthy = h.reasons.empty();
+  // Still changing: whatever the walls carried, a longer pre-shear may let
+  // it settle. A steady run that misses its loads is not settling.
+  h.settling = h.reasons.size() > load_reasons;
   return h;
 }
 

@@ -34,6 +34,7 @@ std::string get_str(const json& j, const char* key) {
 json health_json(const RunHealth& h) {
   return {{"judged", h.judged},
           {"healthy", h.healthy},
+          {"settling", h.settling},
           {"reasons", h.reasons},
           {"top_expected", num(h.top_expected)},
           {"top_measured", num(h.top_measured)},
@@ -51,6 +52,7 @@ RunHealth health_from_json(const json& j) {
   RunHealth h;
   h.judged = j.value("judged", false);
   h.healthy = h.judged && j.value("healthy", false);
+  h.settling = h.judged && !h.healthy && j.value("settling", false);
   if (const auto it = j.find("reasons"); it != j.end() && it->is_array())
     for (const auto& r : *it)
       if (r.is_string()) h.reasons.push_back(r.get<std::string>());

@@ -28,6 +28,7 @@ TEST(Health, SteadyRunHoldingItsPressureIsHealthy) {
   const auto o = run(s);
   ASSERT_TRUE(o.health.judged);
   EXPECT_TRUE(o.health.healthy) << (o.health.reasons.empty() ? "" : o.health.reasons.front());
+  EXPECT_FALSE(o.health.settling);
   // The bottom wall carries the set pressure plus the intruders' net weight.
   const double w = dv::testing::weight_per_area(s);
   EXPECT_NEAR(o.health.top_expected, s.pressure - 0.5 * w, 1e-9);
@@ -44,6 +45,8 @@ TEST(Health, TopWallBelowItsSetPressureIsUnhealthy) {
   EXPECT_FALSE(o.health.healthy);
   EXPECT_TRUE(mentions(o.health, "top wall"));
   EXPECT_FALSE(mentions(o.health, "bottom wall"));
+  // A wall that misses its load is not cured by a longer pre-shear.
+  EXPECT_FALSE(o.health.settling);
 }
 
 TEST(Health, BottomWallWithoutTheIntrudersWeightIsUnhealthy) {
@@ -67,6 +70,10 @@ TEST(Health, SwellingGapIsUnhealthy) {
   EXPECT_FALSE(o.health.healthy);
   EXPECT_TRUE(mentions(o.health, "gap drifts"));
   EXPECT_NEAR(o.health.gap_drift, 0.1, 0.01);
+  // The walls held their loads: the run was still settling.
+  EXPECT_TRUE(o.health.settling);
+  const auto back = dv::observables_from_json(dv::to_json(o), "round trip");
+  EXPECT_TRUE(back.health.settling);
 }
 
 TEST(Health, NoWallRecordIsNotJudged) {

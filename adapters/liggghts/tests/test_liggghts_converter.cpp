@@ -101,7 +101,7 @@ class ConverterTest : public ::testing::Test {
   fs::path out() const { return dir_ / "traj.h5"; }
 
   fs::path dir_;
-  RunPlan plan_;
+  Deck plan_;
   TrajectoryHeader header_;
   Box box_;
   Timing timing_;

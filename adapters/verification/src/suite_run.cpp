@@ -64,10 +64,13 @@ SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engine
     jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   for (const auto& engine_name : engines) {
-    const auto availability = make_engine(engine_name)->probe();
+    const auto engine = make_engine(engine_name);
+    const auto availability = engine->probe();
     if (!availability.found || !availability.runnable)
       throw EngineError(fmt::format("Engine '{}' cannot run the verification suite: {}", engine_name,
                                     availability.reason.empty() ? "its adapter is not runnable in this build." : availability.reason));
+    // Every job refused before the first runs, not midway.
+    for (const auto& job : jobs) check_supported(engine->capabilities(), job.spec);
     // One run at a time: the HDF5 library of Debian is not thread-safe, and
     // the adapters convert engine output to HDF5 in process.
     for (const auto& job : jobs) {
@@ -119,6 +122,8 @@ bool applies(const Criterion& c, const ImpactTheory& t) {
 }  // namespace
 
 std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results) {
+  // *_vs_reference criteria compare with the engine that declares itself the baseline.
+  const std::string baseline = reference_engine_name();
   std::vector<CheckRow> rows;
   for (const auto& j : results.jobs)
     for (const auto& c : suite.criteria) {
@@ -126,8 +131,8 @@ std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results) {
       const bool vs_reference = c.quantity.find("reference") != std::string::npos;
       const JobResult* ref = nullptr;
       if (vs_reference) {
-        if (j.engine == "reference") continue;
-        ref = results.find("reference", j.test, j.job);
+        if (j.engine == baseline) continue;
+        ref = results.find(baseline, j.test, j.job);
         if (ref == nullptr) continue;
       }
       const auto v = value_of(c.quantity, j, ref);

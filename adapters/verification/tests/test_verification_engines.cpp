@@ -22,13 +22,13 @@ const Suite& suite() {
 
 fs::path out_dir() { return fs::path(DEMBENCH_BINARY_DIR) / "verification_test_runs"; }
 
-// reference_dem is the baseline of the *_vs_reference criteria: run it once.
+// The reference baseline (reference_dem) of the *_vs_reference criteria: run it once.
 const SuiteResult& reference_results() {
   static const SuiteResult r = [] {
     RunSettings s;
     s.out_dir = out_dir();
     s.progress = [](const std::string& line) { std::cout << line << std::endl; };
-    return run_suite(suite(), {"reference"}, s);
+    return run_suite(suite(), {reference_engine_name()}, s);
   }();
   return r;
 }
@@ -46,7 +46,7 @@ class Verification : public ::testing::TestWithParam<std::string> {
 
 TEST_P(Verification, ChungOoiTestsMeetTheirCriteria) {
   SuiteResult all = reference_results();
-  if (GetParam() != "reference") {
+  if (GetParam() != reference_engine_name()) {
     RunSettings s;
     s.out_dir = out_dir();
     s.progress = [](const std::string& line) { std::cout << line << std::endl; };
@@ -79,5 +79,11 @@ TEST_P(Verification, ChungOoiTestsMeetTheirCriteria) {
   std::cout << format_table(shown);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, Verification, ::testing::Values("reference", "liggghts", "yade"),
+std::vector<std::string> registered_engines() {
+  std::vector<std::string> names;
+  for (const auto& e : engine_registry()) names.push_back(e.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, Verification, ::testing::ValuesIn(registered_engines()),
                          [](const auto& p) { return p.param; });

@@ -18,7 +18,7 @@
 #include "dembench/error.hpp"
 #include "dembench/reference_prepare.hpp"
 #include "dembench/trajectory.hpp"
-#include "yade_script.hpp"
+#include "dembench/run_plan.hpp"
 
 namespace {
 
@@ -33,7 +33,7 @@ struct ShearRun {
   dembench::State state;
   dembench::RunResult result;
   dembench::Trajectory traj;
-  dembench::yade::WallPlanes planes;
+  dembench::WallPlanes planes;
   double preshear_end = 0.0;
   std::string error;
 };
@@ -60,7 +60,7 @@ ShearRun& shear_run() {
       r.c.shear.protocol.preshear_strain = kPreshearStrain;
       r.c.shear.protocol.max_strain = kMaxStrain;
       r.c.source_text += "\n# YADE adapter test: preshear_strain = 0.5, max_strain = 1.5\n";
-      r.planes = dembench::yade::measure_wall_planes(r.state);
+      r.planes = dembench::measure_wall_planes(r.state);
       const double h = r.planes.y_top - r.planes.y_bottom;
       r.preshear_end = kPreshearStrain * h / r.c.shear.driving.top_velocity;
       const auto dir = fs::temp_directory_path() / ("dembench_yade_shear_" + std::to_string(::getpid()));

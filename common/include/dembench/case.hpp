@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,10 @@ struct Protocol {
   double compaction_ke_ratio = 1e-6;       // stop when total KE < ratio * P A d (cases/SCHEMA.md)
   double preshear_strain = 5.0;            // gamma = U t / h without gravity
   double max_strain = 50.0;                // production ends here at the latest
+  // Automatic extension (docs/design.md §7): a campaign job still settling
+  // is rerun with the pre-shear lengthened, up to this strain. NaN: no
+  // extension (the pre-shear as given).
+  double max_preshear_strain = std::numeric_limits<double>::quiet_NaN();
   double stop_intruder_distance = 0.0;     // m: end when an intruder is this close to the bottom wall (2 d)
 };
 

@@ -48,11 +48,36 @@ struct RunResult {
   std::filesystem::path log;         // engine log, if any
 };
 
+// What an engine can do, declared by the engine itself: callers ask this,
+// never the engine's name (adapters/registry.cpp lists the engines).
+struct Capabilities {
+  std::string engine;                    // the registered name, for messages
+  int max_ranks = 1;                     // MPI ranks; 1: no MPI
+  int max_threads = 1;                   // threads it uses at most; more are not used
+  bool reference_baseline = false;       // the suite's own engine, the baseline of *_vs_reference comparisons
+  std::vector<std::string> contact_laws; // how it realises design §4, e.g. "hertz tangential history"
+  std::vector<CaseKind> case_kinds;
+  std::vector<GravityMode> gravity_modes;
+  std::vector<Boundary> boundaries;
+  [[nodiscard]] bool supports(CaseKind k) const;
+  [[nodiscard]] bool supports(GravityMode m) const;
+  [[nodiscard]] bool supports(Boundary b) const;
+  // The ranks a run asking for `ranks` gets: at most max_ranks.
+  [[nodiscard]] int ranks_for(int ranks) const;
+};
+
+// Throws EngineError with a full sentence naming the engine, the case key
+// (or run option) and its value when `caps` cannot run
+// `c` with `options`; returns quietly otherwise. Threads beyond max_threads
+// are not an error: the engine runs with what it can use.
+void check_supported(const Capabilities& caps, const Case& c, const RunOptions& options = {});
+
 class Engine {
  public:
   virtual ~Engine() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   [[nodiscard]] virtual Availability probe() const = 0;
+  [[nodiscard]] virtual Capabilities capabilities() const = 0;
   // Runs `c` from `state` (the shared initial state for shear cases; the
   // two-body state of make_collision_state() for collision cases) and writes
   // the common trajectory to `out`. Throws EngineError on failure.
@@ -71,6 +96,10 @@ struct EngineInfo {
 // All registered engines, in the order they are listed.
 const std::vector<EngineInfo>& engine_registry();
 std::unique_ptr<Engine> make_engine(const std::string& name);  // EngineError if unknown
+// The capabilities of a registered engine; EngineError if unknown.
+Capabilities engine_capabilities(const std::string& name);
+// The registered engine that declares itself the reference baseline; empty if none.
+std::string reference_engine_name();
 
 // Two-body state for a collision case (bodies touching at `gap`, along x).
 State make_collision_state(const Case& c);

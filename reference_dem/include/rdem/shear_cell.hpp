@@ -107,7 +107,27 @@ struct ShearRunResult {
 
 // Linear profile start, pre-shear without gravity, then production with the
 // chosen gravity. The simulation must already hold the load and wall mass
-// (constant pressure) and have its time at zero.
+// (constant pressure) and have its time at zero. Measures the gap, sets the
+// start profile and turns the strains into steps, then runs run_shear_stages.
 ShearRunResult run_shear(Simulation& sim, const ShearRunSpec& spec, const Hooks& hooks);
+
+// The same protocol with every number already in steps, for a caller that
+// plans the run itself (the suite plans it once for every engine). The
+// start velocities are the particles' own: nothing is set here but the top
+// wall's motion and the gravity of each stage.
+struct ShearStages {
+  double top_velocity = 1.0;
+  bool constant_volume = false;          // gap frozen at the end of pre-shear
+  Gravity production_gravity{};
+  long long preshear_steps = 0;          // no gravity, no output
+  long long production_steps = 0;
+  long long frame_every = 0;             // steps between frames, from the production's start; 0: none
+  long long wall_every = 0;              // steps between wall samples (each the interval's mean); 0: none
+  bool contacts = true;
+  bool write = true;                     // false: loop timing only, no hooks called but progress
+  bool stop_enabled = false;
+  double stop_height = 0.0;              // an intruder centre below this y ends the production
+};
+ShearRunResult run_shear_stages(Simulation& sim, const ShearStages& stages, const Hooks& hooks);
 
 }  // namespace rdem

@@ -93,6 +93,9 @@ struct RunInfo {
 struct RunHealth {
   bool judged = false;          // false: no wall record or no set pressure to judge by
   bool healthy = false;         // judged and every criterion met
+  // Still changing over the window (drift, stationarity or too short a
+  // window to tell): a longer pre-shear may make it steady.
+  bool settling = false;
   std::vector<std::string> reasons;  // one full sentence per criterion not met
   double top_expected = kNaN;       // Pa: the set P (constant pressure)
   double top_measured = kNaN;       // Pa, window mean

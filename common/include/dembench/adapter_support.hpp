@@ -1,0 +1,31 @@
+#pragma once
+// Small pieces every adapter needs, written once: the trajectory header of a
+// run, an atomic text write, and the tail of an engine's logs for an error.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dembench/case.hpp"
+#include "dembench/trajectory.hpp"
+
+namespace dembench {
+
+// Lines of an engine's log carried by an EngineError.
+inline constexpr int kLogTailLines = 25;
+
+// The header of a trajectory that `engine` (its registered name) at
+// `engine_version` wrote for case `c`.
+TrajectoryHeader trajectory_header(const Case& c, const std::string& engine, const std::string& engine_version,
+                                   WallForceSampling sampling = WallForceSampling::instantaneous);
+
+// Writes `text` to a temporary file beside `file` and renames it over
+// `file`, so a reader never sees half a file; creates the parent folder.
+// Throws Error naming the file when it cannot.
+void write_text_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+// The last `lines` lines of the first log that exists, followed by those of
+// every other existing, non-empty log under a "--- NAME ---" line; empty when
+// none exists.
+std::string log_tails(const std::vector<std::filesystem::path>& logs, int lines = kLogTailLines);
+
+}  // namespace dembench

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "dembench/error.hpp"
 
 #ifndef DEMBENCH_VERSION
@@ -41,45 +43,43 @@ std::vector<rdem::Material> to_rdem(const std::vector<PlanMaterial>& ms) {
 std::vector<rdem::Material> materials(const Case& c) { return to_rdem(plan_materials(c, material_names(c))); }
 std::vector<rdem::Material> materials(const RunPlan& plan) { return to_rdem(plan.materials); }
 
-rdem::Config shear_config(const Case& c, int threads) {
-  const auto& sc = c.shear;
-  const DerivedQuantities q = derive(c);
-  rdem::Config cfg;
-  cfg.lx = sc.geometry.box_x;
-  cfg.lz = sc.geometry.box_z;
-  cfg.periodic_x = true;
-  cfg.periodic_z = true;
-  cfg.dt = q.dt;
-  cfg.skin = shear_skin(c);
-  cfg.restitution = c.contact.restitution;
-  cfg.materials = materials(c);
-  // No gravity: the shear protocol sets the production's (run_shear).
-  // Free under the load in both boundaries: a constant-volume gap is frozen
-  // only at the end of the pre-shear (design §3).
-  cfg.top_mode = rdem::TopWallMode::free_y;
-  cfg.top_load = q.load;
-  cfg.top_mass = q.top_wall_mass;
-  cfg.threads = threads;
-  return cfg;
-}
+namespace {
 
-rdem::Config shear_config(const RunPlan& plan, const Box& box, int threads) {
+// The periodic shear cell with its top wall free under the load in both
+// boundaries: a constant-volume gap is frozen only at the end of the
+// pre-shear (design §3, run_shear_stages). No gravity: the stages set it.
+rdem::Config periodic_shear(const Box& box, double dt, double skin, double restitution,
+                            std::vector<rdem::Material> mats, double load, double mass, int threads) {
   rdem::Config cfg;
   cfg.lx = box.lx;
   cfg.lz = box.lz;
   cfg.periodic_x = true;
   cfg.periodic_z = true;
-  cfg.dt = plan.dt;
-  cfg.skin = plan.skin;
-  cfg.restitution = plan.restitution;
-  cfg.materials = materials(plan);
-  // Free under the load in both boundaries: a constant-volume gap is frozen
-  // only at the end of the pre-shear (design §3, run_shear_stages).
+  cfg.dt = dt;
+  cfg.skin = skin;
+  cfg.restitution = restitution;
+  cfg.materials = std::move(mats);
   cfg.top_mode = rdem::TopWallMode::free_y;
-  cfg.top_load = plan.load;
-  cfg.top_mass = plan.top_wall_mass;
+  cfg.top_load = load;
+  cfg.top_mass = mass;
   cfg.threads = threads;
   return cfg;
+}
+
+}  // namespace
+
+rdem::Config shear_config(const Case& c, int threads) {
+  const DerivedQuantities q = derive(c);
+  Box box;
+  box.lx = c.shear.geometry.box_x;
+  box.lz = c.shear.geometry.box_z;
+  return periodic_shear(box, q.dt, shear_skin(c), c.contact.restitution, materials(c), q.load,
+                        q.top_wall_mass, threads);
+}
+
+rdem::Config shear_config(const RunPlan& plan, const Box& box, int threads) {
+  return periodic_shear(box, plan.dt, plan.skin, plan.restitution, materials(plan), plan.load,
+                        plan.top_wall_mass, threads);
 }
 
 rdem::Config collision_config(const RunPlan& plan) {

@@ -1,10 +1,9 @@
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include <fmt/format.h>
 
+#include "dembench/adapter_support.hpp"
 #include "dembench/error.hpp"
 #include "dembench/validation/observables.hpp"
 
@@ -222,24 +221,10 @@ Observables read_observables(const std::filesystem::path& file) {
   return observables_from_json(j, file.string());
 }
 
+// The suite's one atomic write (adapter_support.hpp), under the name the
+// validation code has always used.
 void write_text_atomically(const std::filesystem::path& file, const std::string& text) {
-  const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  std::filesystem::create_directories(dir);
-  const auto tmp = dir / fmt::format(".{}.{}.tmp", file.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("Cannot write {}.", tmp.string()));
-    out << text;
-    out.flush();
-    if (!out) throw Error(fmt::format("Writing {} failed (disk full?).", tmp.string()));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw Error(fmt::format("Cannot rename {} to {}: {}.", tmp.string(), file.string(),
-                            ec.message()));
-  }
+  write_text_file_atomically(file, text);
 }
 
 void write_observables(const std::filesystem::path& file, const Observables& o) {

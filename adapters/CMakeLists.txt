@@ -22,4 +22,3 @@ if(DEMBENCH_BUILD_TESTS)
     LIBS dembench::adapters
     TIMEOUT 300)
 endif()
-add_subdirectory(verification)

@@ -1,6 +1,6 @@
 // `dembench verify`: the Chung & Ooi (2011) impact tests (design §9) on every
 // selected engine, against Hertz and rigid-body impact theory, with the
-// criteria of adapters/verification/criteria.toml.
+// criteria of verification/criteria.toml.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -24,7 +24,8 @@ namespace {
 
 struct VerifyOptions {
   std::string engines;
-  fs::path out_dir = "verification";
+  // Outside the source tree: ./verification is the suite's own module.
+  fs::path out_dir = "build/verification";
   fs::path criteria;
   std::vector<int> tests;
   bool plots = true;
@@ -33,7 +34,7 @@ struct VerifyOptions {
 
 void run_verify(const VerifyOptions& o) {
   const fs::path root = DEMBENCH_SOURCE_DIR;
-  const fs::path criteria = o.criteria.empty() ? root / "adapters/verification/criteria.toml" : o.criteria;
+  const fs::path criteria = o.criteria.empty() ? root / "verification/criteria.toml" : o.criteria;
   const auto suite = verification::load_suite(criteria, root);
   auto engines = o.engines.empty() ? installed_engines("verify") : split_engine_list(o.engines);
   if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
@@ -73,8 +74,8 @@ void register_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "Chung & Ooi (2011) particle impact tests on each engine (design §9).");
   static VerifyOptions o;
   cmd->add_option("--engines", o.engines, "Comma-separated engines (default: every installed one).");
-  cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/).");
-  cmd->add_option("--criteria", o.criteria, "Criteria file (default: adapters/verification/criteria.toml).");
+  cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/; default build/verification).");
+  cmd->add_option("--criteria", o.criteria, "Criteria file (default: verification/criteria.toml).");
   cmd->add_option("--tests", o.tests, "Only these test numbers (1-8).")->delimiter(',');
   cmd->add_option("--timeout", o.timeout, "Seconds allowed per engine run.");
   cmd->add_flag("!--no-plots", o.plots, "Skip the matplotlib plots.");

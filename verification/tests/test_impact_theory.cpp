@@ -17,7 +17,7 @@ namespace {
 const fs::path kSource = DEMBENCH_SOURCE_DIR;
 
 Case job_of(const std::string& file, std::size_t index) {
-  const auto suite = load_suite(kSource / "adapters/verification/criteria.toml", kSource);
+  const auto suite = load_suite(kSource / "verification/criteria.toml", kSource);
   for (const auto& t : suite.tests)
     for (const auto& f : t.files)
       if (f.filename() == file) {
@@ -42,7 +42,7 @@ TEST(ImpactTheory, HertzMaximumOverlapStoresTheKineticEnergy) {
 }
 
 TEST(ImpactTheory, SlidingThresholdIsSevenHalvesMuOnePlusE) {
-  const auto suite = load_suite(kSource / "adapters/verification/criteria.toml", kSource);
+  const auto suite = load_suite(kSource / "verification/criteria.toml", kSource);
   const auto jobs = expand_jobs(suite.tests.at(3));  // test 4, angle sweep
   ASSERT_EQ(jobs.size(), 5u);
   for (const auto& j : jobs) {
@@ -112,7 +112,7 @@ TEST(ImpactMeasurement, ReadsASyntheticImpact) {
 }
 
 TEST(Suite, EveryTestHasItsCasesAndEveryCriterionItsSource) {
-  const auto suite = load_suite(kSource / "adapters/verification/criteria.toml", kSource);
+  const auto suite = load_suite(kSource / "verification/criteria.toml", kSource);
   ASSERT_EQ(suite.tests.size(), 8u);
   for (int i = 0; i < 8; ++i) {
     EXPECT_EQ(suite.tests[static_cast<std::size_t>(i)].number, i + 1);

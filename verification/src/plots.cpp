@@ -13,7 +13,7 @@ namespace dembench::verification {
 
 std::vector<fs::path> make_plots(const fs::path& results_json, const fs::path& out_dir, const fs::path& project_root) {
   validation::PlotScript plot;
-  plot.script = project_root / "adapters/verification/plot_verification.py";
+  plot.script = project_root / "verification/plot_verification.py";
   plot.args = {results_json.string(), out_dir.string()};
   plot.work_dir = out_dir;
   plot.log = out_dir / "plot.log";

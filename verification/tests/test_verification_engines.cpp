@@ -16,7 +16,7 @@ namespace {
 const fs::path kSource = DEMBENCH_SOURCE_DIR;
 
 const Suite& suite() {
-  static const Suite s = load_suite(kSource / "adapters/verification/criteria.toml", kSource);
+  static const Suite s = load_suite(kSource / "verification/criteria.toml", kSource);
   return s;
 }
 

@@ -21,4 +21,10 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/engine_cell.cpp tests/test_engine_gravity.cpp tests/test_engine_wall_impulse.cpp
     LIBS dembench::adapters
     TIMEOUT 300)
+  # The shear-cell claims, once for every engine (issue #15). SERIAL: a
+  # two-rank run beside other jobs on the 2-core machines times out.
+  dembench_add_test(engine_shear_tests engine SERIAL
+    SOURCES tests/engine_cell.cpp tests/test_engine_shear.cpp
+    LIBS dembench::adapters
+    TIMEOUT 600)
 endif()

@@ -1,7 +1,9 @@
 // cases/shear_quick.toml end to end through YADE from the shared state of
 // dembench::prepare_shear_state, with the strains shortened so the run takes
-// well under a minute: the trajectory validates, the core's velocity profile
-// is linear, the top wall carries the set load, the intruders sink.
+// well under a minute: YADE's output becomes a valid common trajectory (frame
+// and wall-sample counts, positions in the box, contacts that match the
+// leapfrog's positions). The shear-cell claims every engine meets are in
+// adapters/tests/test_engine_shear.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,92 +142,6 @@ void check_TrajectoryValidates(const ShearRun& r) {
   EXPECT_GT(r.result.timing.loop_seconds, 0.0);
 }
 
-// Binned <v_x>(y) over the core (2 d from each wall) is a straight line.
-void check_CoreVelocityProfileIsLinear(const ShearRun& r) {
-  const double d = r.c.shear.geometry.diameter;
-  const double lo = r.planes.y_bottom + 2 * d, hi = r.planes.y_top - 2 * d;
-  constexpr int kBins = 8;
-  std::vector<double> sum(kBins, 0.0), count(kBins, 0.0);
-  for (const auto& f : r.traj.frames)
-    for (std::size_t i = 0; i < f.position.size(); ++i) {
-      const auto k = r.traj.particles.kind[i];
-      if (k != ParticleKind::bed) continue;
-      const double y = f.position[i].y();
-      if (y < lo || y >= hi) continue;
-      const int b = std::min(kBins - 1, static_cast<int>((y - lo) / (hi - lo) * kBins));
-      sum[static_cast<std::size_t>(b)] += f.velocity[i].x();
-      count[static_cast<std::size_t>(b)] += 1;
-    }
-  std::vector<double> ys, vs;
-  for (int b = 0; b < kBins; ++b) {
-    const auto k = static_cast<std::size_t>(b);
-    ASSERT_GT(count[k], 0) << "empty bin " << b;
-    ys.push_back(lo + (b + 0.5) * (hi - lo) / kBins);
-    vs.push_back(sum[k] / count[k]);
-  }
-  const double my = std::accumulate(ys.begin(), ys.end(), 0.0) / kBins;
-  const double mv = std::accumulate(vs.begin(), vs.end(), 0.0) / kBins;
-  double sxy = 0, sxx = 0, syy = 0;
-  for (int b = 0; b < kBins; ++b) {
-    const auto k = static_cast<std::size_t>(b);
-    sxy += (ys[k] - my) * (vs[k] - mv);
-    sxx += (ys[k] - my) * (ys[k] - my);
-    syy += (vs[k] - mv) * (vs[k] - mv);
-  }
-  const double slope = sxy / sxx;
-  const double r2 = sxy * sxy / (sxx * syy);
-  const double nominal = r.c.shear.driving.top_velocity / (r.planes.y_top - r.planes.y_bottom);
-  std::printf("core profile: shear rate %.3f 1/s (U/h = %.3f), r^2 = %.4f\n", slope, nominal, r2);
-  EXPECT_GT(r2, 0.95);
-  EXPECT_GT(slope, 0.3 * nominal);
-  EXPECT_LT(slope, 1.5 * nominal);
-}
-
-// Under constant pressure the top wall's mean contact force balances P A.
-void check_TopWallCarriesTheSetLoad(const ShearRun& r) {
-  const double load = r.c.shear.driving.pressure * r.traj.box.lx * r.traj.box.lz;
-  double sum = 0;
-  for (const auto& w : r.traj.walls) sum += w.top_force.y();
-  const auto& ws = r.traj.walls;
-  const double mean = sum / static_cast<double>(ws.size());
-  // Newton for the wall over the window: mean(F) - P A = M_w (v_end - v_start) / T,
-  // so a short run from a still-settling bed is judged on the balance itself.
-  ASSERT_GE(ws.size(), 4u);
-  auto vy = [&](std::size_t k) {
-    return (ws[k + 1].top_position.y() - ws[k].top_position.y()) / (ws[k + 1].time - ws[k].time);
-  };
-  const double span = ws.back().time - ws.front().time;
-  const double mass = load / r.c.shear.gravity.g;
-  const double inertia = mass * (vy(ws.size() - 2) - vy(0)) / span;
-  std::printf("top wall: mean force %.5f N, wall inertia %.5f N, for a load of %.5f N\n", mean, inertia, load);
-  EXPECT_NEAR(mean - inertia, load, 0.05 * load);
-}
-
-// Under modified gravity the heavy intruders sink through the sheared bed
-// (from the first production frame: during the pre-shear without gravity
-// they rise with the dilating bed), while the bed's mean height stays put.
-void check_IntrudersSink(const ShearRun& r) {
-  auto mean_y = [&](const dembench::Frame& f, ParticleKind kind) {
-    double s = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < f.position.size(); ++i)
-      if (r.traj.particles.kind[i] == kind) {
-        s += f.position[i].y();
-        ++n;
-      }
-    return s / n;
-  };
-  const double d = r.c.shear.geometry.diameter;
-  const auto& first = r.traj.frames.front();
-  const auto& last = r.traj.frames.back();
-  const double start = mean_y(first, ParticleKind::intruder), end = mean_y(last, ParticleKind::intruder);
-  const double bed_shift = mean_y(last, ParticleKind::bed) - mean_y(first, ParticleKind::bed);
-  std::printf("intruders: mean height %.4f m -> %.4f m (%.2f d lower) over %.3f s; bed moved %.2f d\n", start,
-              end, (start - end) / d, last.time - first.time, bed_shift / d);
-  // Sinking relative to the bed, which may still settle a little in a short run.
-  EXPECT_LT(end - start, bed_shift - 0.5 * d);
-}
-
 // One test, one run: ctest starts every TEST in its own process, and the
 // YADE run is the expensive part.
 TEST(YadeShearQuick, EndToEndFromTheSharedState) {
@@ -234,18 +150,6 @@ TEST(YadeShearQuick, EndToEndFromTheSharedState) {
   {
     SCOPED_TRACE("TrajectoryValidates");
     check_TrajectoryValidates(r);
-  }
-  {
-    SCOPED_TRACE("CoreVelocityProfileIsLinear");
-    check_CoreVelocityProfileIsLinear(r);
-  }
-  {
-    SCOPED_TRACE("TopWallCarriesTheSetLoad");
-    check_TopWallCarriesTheSetLoad(r);
-  }
-  {
-    SCOPED_TRACE("IntrudersSink");
-    check_IntrudersSink(r);
   }
 }
 

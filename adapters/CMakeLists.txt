@@ -24,7 +24,13 @@ if(DEMBENCH_BUILD_TESTS)
   # The shear-cell claims, once for every engine (issue #15). SERIAL: a
   # two-rank run beside other jobs on the 2-core machines times out.
   dembench_add_test(engine_shear_tests engine SERIAL
-    SOURCES tests/engine_cell.cpp tests/test_engine_shear.cpp
+    SOURCES tests/engine_cell.cpp tests/conformance.cpp tests/test_engine_shear.cpp
+    LIBS dembench::adapters
+    TIMEOUT 600)
+  # The binary-collision claims, once for every engine and every case in
+  # cases/collisions/ (issue #15), tolerances in tests/data/conformance.toml.
+  dembench_add_test(engine_collision_tests engine
+    SOURCES tests/engine_cell.cpp tests/conformance.cpp tests/test_engine_collision.cpp
     LIBS dembench::adapters
     TIMEOUT 600)
 endif()

@@ -17,6 +17,7 @@ add_library(dembench_cli STATIC
   campaign_slurm.cpp
   bench_runner.cpp
   engine_list.cpp
+  verify_runner.cpp
 )
 target_include_directories(dembench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dembench_cli PUBLIC dembench::adapters dembench::validation dembench::verification
@@ -57,6 +58,11 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/test_campaign_job.cpp
     LIBS dembench_cli)
   target_compile_definitions(campaign_job_tests PRIVATE DEMBENCH_SOURCE_DIR="${DEMBENCH_SOURCE_DIR}")
+  # The Chung & Ooi suite (verification/criteria.toml) on every engine.
+  dembench_add_test(verification_engine_tests engine
+    SOURCES tests/test_verify_engines.cpp
+    LIBS dembench_cli
+    TIMEOUT 400)
   dembench_add_test(bench_tests unit
     SOURCES tests/test_bench.cpp
     LIBS dembench_cli)

@@ -12,7 +12,7 @@
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/error.hpp"
-#include "dembench/validation/plotting.hpp"
+#include "dembench/plotting.hpp"
 
 namespace dembench::cli {
 
@@ -25,14 +25,14 @@ struct BenchArgs {
 };
 
 void plot(const std::filesystem::path& json, const std::filesystem::path& png) {
-  validation::PlotScript p;
+  PlotScript p;
   p.script = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "bench/plot_bench.py";
   p.args = {json.string(), png.string()};
   p.work_dir = png.has_parent_path() ? png.parent_path() : std::filesystem::path(".");
   p.log = png.string() + ".log";
   p.timeout = std::chrono::seconds(120);
   p.purpose = "the bench plot";
-  validation::run_plot_script(p);
+  run_plot_script(p);
   std::filesystem::remove(p.log);
 }
 }  // namespace

@@ -15,6 +15,7 @@
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
 #include "dembench/verification/suite.hpp"
+#include "verify_runner.hpp"
 
 namespace fs = std::filesystem;
 

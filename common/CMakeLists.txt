@@ -1,9 +1,10 @@
 # dembench::common — the suite's shared types: errors, case files, the
-# trajectory format, the Engine interface, the run plan and process launching.
+# trajectory format, the Engine interface, the run plan, process launching
+# and the one matplotlib launcher (plotting.hpp).
 add_library(dembench_common
   src/error.cpp
   src/case_math.cpp
-  src/case_reader.cpp
+  src/toml_reader.cpp
   src/case_parse.cpp
   src/case_validate.cpp
   src/case_derived.cpp
@@ -20,14 +21,15 @@ add_library(dembench_common
   src/run_plan.cpp
   src/run_plan_shear.cpp
   src/adapter_support.cpp
+  src/plotting.cpp
 )
 add_library(dembench::common ALIAS dembench_common)
 target_include_directories(dembench_common PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_include_directories(dembench_common SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dembench_common
-  PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto ${HDF5_C_LIBRARIES})
+  PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus
+  PRIVATE OpenSSL::Crypto ${HDF5_C_LIBRARIES})
 target_compile_definitions(dembench_common PRIVATE ${HDF5_DEFINITIONS})
 dembench_set_warnings(dembench_common)
 

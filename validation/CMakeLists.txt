@@ -23,7 +23,6 @@ add_library(dembench_validation
   src/check_beta.cpp
   src/agreement.cpp
   src/rigidity.cpp
-  src/plotting.cpp
   src/report.cpp
   src/report_series.cpp
   src/report_figures.cpp

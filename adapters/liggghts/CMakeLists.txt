@@ -20,9 +20,6 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/test_liggghts_converter.cpp
     LIBS dembench::adapter_liggghts)
   target_include_directories(liggghts_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  dembench_add_test(liggghts_collision_tests engine
-    SOURCES tests/test_liggghts_collision.cpp
-    LIBS dembench::adapters)
   dembench_add_test(liggghts_failure_tests engine
     SOURCES tests/test_liggghts_failures.cpp
     LIBS dembench::adapters)

@@ -12,13 +12,11 @@
 
 namespace dembench {
 
-State prepare_shear_state(const Case& c, const ProgressCallback& progress, int threads) {
-  if (c.kind != CaseKind::shear)
-    throw CaseError({{c.source_path.string(), 0, "case.kind",
-                      "only a shear case has a shared initial state to prepare."}});
+namespace {
+
+rdem::ShearCellSpec shear_cell_spec(const Case& c) {
   using namespace reference;
   const auto& sc = c.shear;
-  const DerivedQuantities q = derive(c);
   rdem::ShearCellSpec spec;
   spec.lx = sc.geometry.box_x;
   spec.lz = sc.geometry.box_z;
@@ -42,64 +40,98 @@ State prepare_shear_state(const Case& c, const ProgressCallback& progress, int t
   spec.wall_density = c.materials.at(sc.particles.wall_material).density;
   spec.initial_packing_fraction = sc.protocol.initial_packing_fraction;
   spec.seed = sc.protocol.seed;
+  return spec;
+}
+
+rdem::CompactionSpec compaction_spec(const ShearCase& sc, const DerivedQuantities& q,
+                                     double h_loose, double bed_height) {
+  rdem::CompactionSpec cs;
+  cs.load = q.load;
+  cs.wall_mass = q.top_wall_mass;
+  cs.max_time = sc.protocol.compaction_max_time;
+  cs.ke_threshold = sc.protocol.compaction_ke_ratio * q.load * sc.geometry.diameter;
+  // The piston falls at g (load / mass) onto the loose bed first.
+  cs.min_time = std::sqrt(2.0 * std::max(0.0, h_loose - bed_height) / sc.gravity.g);
+  return cs;
+}
+
+void write_state_header(const Case& c, TrajectoryHeader& h) {
+  h.engine = "reference";
+  h.engine_version = reference::engine_version();
+  h.case_name = c.name;
+  h.case_sha256 = c.sha256();
+  h.case_text = c.source_text;
+}
+
+ParticleKind kind_of(const rdem::ParticleInit& p) {
+  ParticleKind kind = ParticleKind::bed;
+  if (p.group == rdem::Group::frozen) kind = ParticleKind::wall_bottom;
+  else if (p.group == rdem::Group::top_wall) kind = ParticleKind::wall_top;
+  else if (p.intruder) kind = ParticleKind::intruder;
+  return kind;
+}
+
+// The particle table, the one frame and the walls' extents in y of the compacted cell.
+void record_compacted_particles(const std::vector<rdem::ParticleInit>& loose,
+                                const rdem::Simulation& sim, State& s) {
+  auto& t = s.particles;
+  Frame f;
+  f.time = 0.0;
+  const auto pos = sim.positions();
+  const auto vel = sim.velocities();
+  const auto ang = sim.angular_velocities();
+  double y_min = 1e300, y_max = -1e300;
+  for (std::size_t i = 0; i < loose.size(); ++i) {
+    const auto& p = loose[i];
+    t.id.push_back(static_cast<std::int64_t>(i));
+    const ParticleKind kind = kind_of(p);
+    t.kind.push_back(kind);
+    t.radius.push_back(p.radius);
+    t.density.push_back(p.density);
+    t.material.push_back(p.material);
+    f.position.emplace_back(pos[i][0], pos[i][1], pos[i][2]);
+    // Walls rest in the state; the engines set their driving themselves.
+    const bool wall = kind == ParticleKind::wall_bottom || kind == ParticleKind::wall_top;
+    f.velocity.push_back(wall ? Vec3::Zero() : Vec3(vel[i][0], vel[i][1], vel[i][2]));
+    f.angular_velocity.push_back(wall ? Vec3::Zero() : Vec3(ang[i][0], ang[i][1], ang[i][2]));
+    if (kind == ParticleKind::wall_bottom) y_min = std::min(y_min, pos[i][1] - p.radius);
+    if (kind == ParticleKind::wall_top) y_max = std::max(y_max, pos[i][1] + p.radius);
+  }
+  s.frames.push_back(std::move(f));
+  s.box.y_min = y_min;
+  s.box.y_max = y_max;
+}
+
+}  // namespace
+
+State prepare_shear_state(const Case& c, const ProgressCallback& progress, int threads) {
+  if (c.kind != CaseKind::shear)
+    throw CaseError({{c.source_path.string(), 0, "case.kind",
+                      "only a shear case has a shared initial state to prepare."}});
+  using namespace reference;
+  const auto& sc = c.shear;
+  const DerivedQuantities q = derive(c);
+  const rdem::ShearCellSpec spec = shear_cell_spec(c);
 
   return translating_errors([&] {
     const auto loose = rdem::build_loose_shear_cell(spec);
     rdem::Simulation sim(shear_config(c, threads), loose);
     const double h_loose = rdem::measure_gap(sim).h();
-    rdem::CompactionSpec cs;
-    cs.load = q.load;
-    cs.wall_mass = q.top_wall_mass;
-    cs.max_time = sc.protocol.compaction_max_time;
-    cs.ke_threshold = sc.protocol.compaction_ke_ratio * q.load * sc.geometry.diameter;
-    // The piston falls at g (load / mass) onto the loose bed first.
-    cs.min_time = std::sqrt(2.0 * std::max(0.0, h_loose - spec.bed_height) / sc.gravity.g);
+    const rdem::CompactionSpec cs = compaction_spec(sc, q, h_loose, spec.bed_height);
     rdem::Hooks hooks;
     if (progress) hooks.progress = [&](const rdem::ProgressInfo& p) { progress(progress_of(p)); };
     const rdem::CompactionResult res = rdem::compact(sim, cs, hooks);
     sim.step(true);  // one more step to record the state's contacts
 
     State s;
-    s.header.engine = "reference";
-    s.header.engine_version = engine_version();
-    s.header.case_name = c.name;
-    s.header.case_sha256 = c.sha256();
-    s.header.case_text = c.source_text;
-    auto& t = s.particles;
-    t.material_names = material_names(c);
-    Frame f;
-    f.time = 0.0;
-    const auto pos = sim.positions();
-    const auto vel = sim.velocities();
-    const auto ang = sim.angular_velocities();
-    double y_min = 1e300, y_max = -1e300;
-    for (std::size_t i = 0; i < loose.size(); ++i) {
-      const auto& p = loose[i];
-      t.id.push_back(static_cast<std::int64_t>(i));
-      ParticleKind kind = ParticleKind::bed;
-      if (p.group == rdem::Group::frozen) kind = ParticleKind::wall_bottom;
-      else if (p.group == rdem::Group::top_wall) kind = ParticleKind::wall_top;
-      else if (p.intruder) kind = ParticleKind::intruder;
-      t.kind.push_back(kind);
-      t.radius.push_back(p.radius);
-      t.density.push_back(p.density);
-      t.material.push_back(p.material);
-      f.position.emplace_back(pos[i][0], pos[i][1], pos[i][2]);
-      // Walls rest in the state; the engines set their driving themselves.
-      const bool wall = kind == ParticleKind::wall_bottom || kind == ParticleKind::wall_top;
-      f.velocity.push_back(wall ? Vec3::Zero() : Vec3(vel[i][0], vel[i][1], vel[i][2]));
-      f.angular_velocity.push_back(wall ? Vec3::Zero() : Vec3(ang[i][0], ang[i][1], ang[i][2]));
-      if (kind == ParticleKind::wall_bottom) y_min = std::min(y_min, pos[i][1] - p.radius);
-      if (kind == ParticleKind::wall_top) y_max = std::max(y_max, pos[i][1] + p.radius);
-    }
-    s.frames.push_back(std::move(f));
+    write_state_header(c, s.header);
+    s.particles.material_names = material_names(c);
+    record_compacted_particles(loose, sim, s);
     s.contacts.push_back(contacts_of(sim));
     s.box.lx = spec.lx;
     s.box.lz = spec.lz;
     s.box.periodic_x = true;
     s.box.periodic_z = true;
-    s.box.y_min = y_min;
-    s.box.y_max = y_max;
     s.timing.steps = res.steps + 1;
     s.timing.dt = sim.config().dt;
     s.timing.loop_seconds = res.loop_seconds;

@@ -16,6 +16,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "conformance.hpp"
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/reference_prepare.hpp"
@@ -27,13 +28,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Tolerances, fixed before any run. A shortened run from a settling bed is
-// not steady, so these are loose sanity bounds, not the paper's claims.
-constexpr double kProfileR2 = 0.95;         // binned <v_x>(y) in the core is a line (design §3)
-constexpr double kSlopeLow = 0.3;           // core shear rate / (U/h): the shear reached the core
-constexpr double kSlopeHigh = 1.5;          // ... and no faster than a slip-free cell allows
-constexpr double kLoadTolerance = 0.05;     // top wall force minus its momentum change vs P A
-constexpr double kSinkRelativeToBed = 0.5;  // intruders sink at least this many d relative to the bed
+// Tolerances: data/conformance.toml [shear.*], fixed before any run. A
+// shortened run from a settling bed is not steady, so they are sanity bounds
+// on the cell's mechanics, not the paper's claims.
+double tol(const std::string& name, const std::string& engine) { return tolerance("shear", name, engine); }
+
+void explain(const std::string& name, const std::string& engine) {
+  std::printf("  %s: %s\n", name.c_str(), rationale("shear", name, engine).c_str());
+}
 
 Case quick_case() { return load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_quick.toml"); }
 
@@ -138,9 +140,13 @@ void check_profile_is_linear(const ShearRun& r) {
   const double slope = sxy / sxx, r2 = sxy * sxy / (sxx * svv), nominal = u / gap;
   std::printf("%s: core shear rate %.3f 1/s (U/h %.3f), r^2 %.4f\n", t.header.engine.c_str(), slope,
               nominal, r2);
-  EXPECT_GT(r2, kProfileR2);
-  EXPECT_GT(slope, kSlopeLow * nominal);
-  EXPECT_LT(slope, kSlopeHigh * nominal);
+  const std::string& engine = t.header.engine;
+  explain("profile_r2", engine);
+  explain("slope_min", engine);
+  explain("slope_max", engine);
+  EXPECT_GT(r2, tol("profile_r2", engine));
+  EXPECT_GT(slope, tol("slope_min", engine) * nominal);
+  EXPECT_LT(slope, tol("slope_max", engine) * nominal);
 }
 
 // Newton for the wall over [t1, t2]: M_w (v(t2) - v(t1)) = integral of F_y dt
@@ -164,7 +170,8 @@ void check_top_wall_carries_the_load(const ShearRun& r) {
   const double carried = impulse / window - q.top_wall_mass * (vy(k2) - vy(k1)) / window;
   std::printf("%s: top wall carries %.5f N for a load of %.5f N\n", r.traj.header.engine.c_str(), carried,
               q.load);
-  EXPECT_NEAR(carried, q.load, kLoadTolerance * q.load);
+  explain("load", r.traj.header.engine);
+  EXPECT_NEAR(carried, q.load, tol("load", r.traj.header.engine) * q.load);
 }
 
 // Relative to the bed, which may still settle a little in a short run.
@@ -177,7 +184,8 @@ void check_intruders_sink(const ShearRun& r) {
                       (mean_y(first, t.particles, ParticleKind::bed) - mean_y(last, t.particles, ParticleKind::bed));
   std::printf("%s: intruders sink %.2f d relative to the bed over %.3f s\n", t.header.engine.c_str(), sink / d,
               last.time - first.time);
-  EXPECT_GT(sink, kSinkRelativeToBed * d);
+  explain("sink", t.header.engine);
+  EXPECT_GT(sink, tol("sink", t.header.engine) * d);
 }
 
 void check_claims(const ShearRun& r, const std::string& engine) {

@@ -1,8 +1,12 @@
 # The YADE adapter: generated driver parameters, the Python driver (embedded at
 # build time) and the converter of its output. README.md documents the mapping.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver.py DEMBENCH_YADE_DRIVER_TEXT)
+# The driver is two files by idea, embedded as one script: the helpers, then
+# the run (yade_driver_run.py uses yade_driver.py's imports and classes).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver.py DEMBENCH_YADE_DRIVER_HELPERS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver_run.py DEMBENCH_YADE_DRIVER_RUN)
+set(DEMBENCH_YADE_DRIVER_TEXT "${DEMBENCH_YADE_DRIVER_HELPERS}\n\n${DEMBENCH_YADE_DRIVER_RUN}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver.py)
+  ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver.py ${CMAKE_CURRENT_SOURCE_DIR}/yade_driver_run.py)
 configure_file(yade_driver_source.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/yade_driver_source.cpp @ONLY)
 

@@ -163,6 +163,101 @@ void expect_shape(const RawFile& f, const char* name, const std::vector<hsize_t>
   }
 }
 
+// Checks the frame and contact datasets against n particles and the frames'
+// count; returns the per-frame contact offsets.
+std::vector<long long> check_raw_datasets(const RawFile& f, hsize_t n, hsize_t frames) {
+  for (const char* name : {"/frames/position", "/frames/velocity", "/frames/angular_velocity"})
+    expect_shape(f, name, {frames, n, 3});
+  auto offset = f.all<long long>("/contacts/offset", H5T_NATIVE_LLONG);
+  if (offset.size() != frames + 1)
+    f.fail("dataset '/contacts/offset'",
+           fmt::format("it has {} entries for {} frames (F + 1 expected)", offset.size(), frames));
+  const auto contacts = static_cast<hsize_t>(offset.back());
+  expect_shape(f, "/contacts/id_pair", {contacts, 2});
+  expect_shape(f, "/contacts/penetration_depth", {contacts});
+  expect_shape(f, "/contacts/normal_force", {contacts, 3});
+  expect_shape(f, "/contacts/shear_force", {contacts, 3});
+  return offset;
+}
+
+TrajectoryHeader yade_header(const TrajectoryHeader& header, const RawSummary& summary,
+                             const RawFile& f) {
+  TrajectoryHeader h = header;
+  h.engine = "yade";
+  if (h.engine_version.empty()) h.engine_version = summary.yade_version;
+  // The driver says how it sampled the wall forces; a raw file without the
+  // attribute comes from a driver that recorded one step's force.
+  if (f.has_attr("wall_force_sampling") && f.attr_string("wall_force_sampling") == "interval_mean")
+    h.wall_force_sampling = WallForceSampling::interval_mean;
+  return h;
+}
+
+Frame read_frame(const RawFile& f, hsize_t k, double time, hsize_t n) {
+  Frame fr;
+  fr.time = time;
+  const auto pos = f.rows<double>("/frames/position", k, 1, H5T_NATIVE_DOUBLE);
+  const auto vel = f.rows<double>("/frames/velocity", k, 1, H5T_NATIVE_DOUBLE);
+  const auto ang = f.rows<double>("/frames/angular_velocity", k, 1, H5T_NATIVE_DOUBLE);
+  fr.position.resize(n);
+  fr.velocity.resize(n);
+  fr.angular_velocity.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    fr.position[i] = at(pos, i);
+    fr.velocity[i] = at(vel, i);
+    fr.angular_velocity[i] = at(ang, i);
+  }
+  return fr;
+}
+
+ContactList read_contacts(const RawFile& f, const std::vector<long long>& offset, hsize_t k,
+                          hsize_t n) {
+  const auto first = static_cast<hsize_t>(offset[k]);
+  if (offset[k + 1] < offset[k])
+    f.fail("dataset '/contacts/offset'", fmt::format("it decreases at frame {}", k));
+  const auto count = static_cast<hsize_t>(offset[k + 1]) - first;
+  const auto pair = f.rows<long long>("/contacts/id_pair", first, count, H5T_NATIVE_LLONG);
+  const auto depth = f.rows<double>("/contacts/penetration_depth", first, count, H5T_NATIVE_DOUBLE);
+  const auto fn = f.rows<double>("/contacts/normal_force", first, count, H5T_NATIVE_DOUBLE);
+  const auto fs = f.rows<double>("/contacts/shear_force", first, count, H5T_NATIVE_DOUBLE);
+  ContactList cl;
+  cl.pair.resize(count);
+  cl.overlap.resize(count);
+  cl.force_normal.resize(count);
+  cl.force_tangential.resize(count);
+  for (std::size_t c = 0; c < count; ++c) {
+    const long long a = pair[2 * c], b = pair[2 * c + 1];
+    if (a < 0 || b < 0 || static_cast<hsize_t>(a) >= n || static_cast<hsize_t>(b) >= n)
+      f.fail("dataset '/contacts/id_pair'",
+             fmt::format("contact {} joins rows {} and {}, outside 0..{}", first + c, a, b, n - 1));
+    cl.pair[c] = {a, b};
+    cl.overlap[c] = depth[c];
+    // YADE applies -(normalForce + shearForce) to id1: the suite stores the
+    // force on pair[0] = id1.
+    cl.force_normal[c] = -at(fn, c);
+    cl.force_tangential[c] = -at(fs, c);
+  }
+  return cl;
+}
+
+void copy_wall_samples(const RawFile& f, TrajectoryWriter& writer) {
+  if (!f.has("/walls") || !f.has("/walls/time")) return;
+  const auto wt = f.all<double>("/walls/time", H5T_NATIVE_DOUBLE);
+  const hsize_t t = wt.size();
+  for (const char* name : {"/walls/top_position", "/walls/top_force", "/walls/bottom_force"})
+    expect_shape(f, name, {t, 3});
+  const auto tp = f.all<double>("/walls/top_position", H5T_NATIVE_DOUBLE);
+  const auto tf = f.all<double>("/walls/top_force", H5T_NATIVE_DOUBLE);
+  const auto bf = f.all<double>("/walls/bottom_force", H5T_NATIVE_DOUBLE);
+  for (std::size_t k = 0; k < t; ++k) {
+    WallSample w;
+    w.time = wt[k];
+    w.top_position = at(tp, k);
+    w.top_force = at(tf, k);
+    w.bottom_force = at(bf, k);
+    writer.append_walls(w);
+  }
+}
+
 }  // namespace
 
 RawSummary read_raw_summary(const std::filesystem::path& raw) {
@@ -185,84 +280,15 @@ Timing convert_output(const std::filesystem::path& raw, const TrajectoryHeader& 
   const hsize_t n = particles.size();
   const auto times = f.all<double>("/frames/time", H5T_NATIVE_DOUBLE);
   const hsize_t frames = times.size();
-  for (const char* name : {"/frames/position", "/frames/velocity", "/frames/angular_velocity"})
-    expect_shape(f, name, {frames, n, 3});
-  const auto offset = f.all<long long>("/contacts/offset", H5T_NATIVE_LLONG);
-  if (offset.size() != frames + 1)
-    f.fail("dataset '/contacts/offset'",
-           fmt::format("it has {} entries for {} frames (F + 1 expected)", offset.size(), frames));
-  const auto contacts = static_cast<hsize_t>(offset.back());
-  expect_shape(f, "/contacts/id_pair", {contacts, 2});
-  expect_shape(f, "/contacts/penetration_depth", {contacts});
-  expect_shape(f, "/contacts/normal_force", {contacts, 3});
-  expect_shape(f, "/contacts/shear_force", {contacts, 3});
+  const auto offset = check_raw_datasets(f, n, frames);
 
-  TrajectoryHeader h = header;
-  h.engine = "yade";
-  if (h.engine_version.empty()) h.engine_version = summary.yade_version;
-  // The driver says how it sampled the wall forces; a raw file without the
-  // attribute comes from a driver that recorded one step's force.
-  if (f.has_attr("wall_force_sampling") && f.attr_string("wall_force_sampling") == "interval_mean")
-    h.wall_force_sampling = WallForceSampling::interval_mean;
-  TrajectoryWriter writer(out, h, box, particles);
+  TrajectoryWriter writer(out, yade_header(header, summary, f), box, particles);
   for (hsize_t k = 0; k < frames; ++k) {
-    Frame fr;
-    fr.time = times[k];
-    const auto pos = f.rows<double>("/frames/position", k, 1, H5T_NATIVE_DOUBLE);
-    const auto vel = f.rows<double>("/frames/velocity", k, 1, H5T_NATIVE_DOUBLE);
-    const auto ang = f.rows<double>("/frames/angular_velocity", k, 1, H5T_NATIVE_DOUBLE);
-    fr.position.resize(n);
-    fr.velocity.resize(n);
-    fr.angular_velocity.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      fr.position[i] = at(pos, i);
-      fr.velocity[i] = at(vel, i);
-      fr.angular_velocity[i] = at(ang, i);
-    }
-    const auto first = static_cast<hsize_t>(offset[k]);
-    if (offset[k + 1] < offset[k])
-      f.fail("dataset '/contacts/offset'", fmt::format("it decreases at frame {}", k));
-    const auto count = static_cast<hsize_t>(offset[k + 1]) - first;
-    const auto pair = f.rows<long long>("/contacts/id_pair", first, count, H5T_NATIVE_LLONG);
-    const auto depth = f.rows<double>("/contacts/penetration_depth", first, count, H5T_NATIVE_DOUBLE);
-    const auto fn = f.rows<double>("/contacts/normal_force", first, count, H5T_NATIVE_DOUBLE);
-    const auto fs = f.rows<double>("/contacts/shear_force", first, count, H5T_NATIVE_DOUBLE);
-    ContactList cl;
-    cl.pair.resize(count);
-    cl.overlap.resize(count);
-    cl.force_normal.resize(count);
-    cl.force_tangential.resize(count);
-    for (std::size_t c = 0; c < count; ++c) {
-      const long long a = pair[2 * c], b = pair[2 * c + 1];
-      if (a < 0 || b < 0 || static_cast<hsize_t>(a) >= n || static_cast<hsize_t>(b) >= n)
-        f.fail("dataset '/contacts/id_pair'",
-               fmt::format("contact {} joins rows {} and {}, outside 0..{}", first + c, a, b, n - 1));
-      cl.pair[c] = {a, b};
-      cl.overlap[c] = depth[c];
-      // YADE applies -(normalForce + shearForce) to id1: the suite stores the
-      // force on pair[0] = id1.
-      cl.force_normal[c] = -at(fn, c);
-      cl.force_tangential[c] = -at(fs, c);
-    }
+    const Frame fr = read_frame(f, k, times[k], n);
+    const ContactList cl = read_contacts(f, offset, k, n);
     writer.append_frame(fr, &cl);
   }
-  if (f.has("/walls") && f.has("/walls/time")) {
-    const auto wt = f.all<double>("/walls/time", H5T_NATIVE_DOUBLE);
-    const hsize_t t = wt.size();
-    for (const char* name : {"/walls/top_position", "/walls/top_force", "/walls/bottom_force"})
-      expect_shape(f, name, {t, 3});
-    const auto tp = f.all<double>("/walls/top_position", H5T_NATIVE_DOUBLE);
-    const auto tf = f.all<double>("/walls/top_force", H5T_NATIVE_DOUBLE);
-    const auto bf = f.all<double>("/walls/bottom_force", H5T_NATIVE_DOUBLE);
-    for (std::size_t k = 0; k < t; ++k) {
-      WallSample w;
-      w.time = wt[k];
-      w.top_position = at(tp, k);
-      w.top_force = at(tf, k);
-      w.bottom_force = at(bf, k);
-      writer.append_walls(w);
-    }
-  }
+  copy_wall_samples(f, writer);
   writer.set_timing(summary.timing);
   writer.close();
   return summary.timing;

@@ -44,90 +44,101 @@ void read_contact(detail::ParseContext& ctx, Section& root, Case& c) {
   s.finish();
 }
 
+// An optional [name] table of the root; absent, every read yields its default.
+Section optional_section(detail::ParseContext& ctx, Section& root, const char* name) {
+  const toml::table* t = root.table(name, false);
+  return Section(ctx, t, name, t != nullptr ? line_of(*t) : 0);
+}
+
+void read_shear_geometry(detail::ParseContext& ctx, Section& root, ShearGeometry& g) {
+  Section s = optional_section(ctx, root, "geometry");
+  g.diameter = s.number_or("diameter", 0.009, detail::positive());
+  const double d = g.diameter;
+  g.radius_spread = s.number_or("radius_spread", 0.1, detail::in_open(-1e-12, 1.0));
+  g.box_x = d * s.number_or("box_x_d", 20.0, detail::positive());
+  g.box_z = d * s.number_or("box_z_d", 20.0, detail::positive());
+  g.bed_height = d * s.number_or("bed_height_d", 15.0, detail::positive());
+  g.wall_sphere_diameter = d * s.number_or("wall_sphere_diameter_d", 1.0, detail::positive());
+  g.fin_spacing = d * s.number_or("fin_spacing_d", 5.0, detail::non_negative());
+  s.finish();
+}
+
+void read_shear_particles(detail::ParseContext& ctx, Section& root, double d, ShearParticles& p) {
+  Section s = optional_section(ctx, root, "particles");
+  p.bed_material = s.string("bed", true).value_or("");
+  p.intruder_material = s.string("intruder", true).value_or("");
+  p.wall_material = s.string("wall", false).value_or(p.bed_material);
+  p.intruder_count = static_cast<int>(s.integer("intruder_count", false, detail::non_negative()).value_or(8));
+  p.intruder_top_clearance = d * s.number_or("intruder_top_clearance_d", 2.0, detail::non_negative());
+  p.intruder_region_fraction = s.number_or("intruder_region_fraction", 1.0 / 3.0, detail::in_open_closed(0.0, 1.0));
+  s.finish();
+}
+
+void read_shear_driving(detail::ParseContext& ctx, Section& root, Driving& dr) {
+  Section s = optional_section(ctx, root, "driving");
+  dr.top_velocity = s.number("top_velocity", true, detail::positive()).value_or(1.0);
+  const auto b = s.string("boundary", false, {"constant_pressure", "constant_volume"});
+  dr.boundary = b.value_or("constant_pressure") == "constant_volume" ? Boundary::constant_volume
+                                                                     : Boundary::constant_pressure;
+  dr.pressure = s.number("pressure", true, detail::positive()).value_or(78.0);
+  s.finish();
+}
+
+void read_shear_gravity(detail::ParseContext& ctx, Section& root, Gravity& gravity) {
+  Section s = optional_section(ctx, root, "gravity");
+  const auto m = s.string("mode", false, {"modified", "intruder_weight", "full"}).value_or("modified");
+  gravity.mode = m == "full"              ? GravityMode::full
+                 : m == "intruder_weight" ? GravityMode::intruder_weight
+                                          : GravityMode::modified;
+  gravity.g = s.number_or("g", 9.81, detail::positive());
+  s.finish();
+}
+
+void read_shear_time(detail::ParseContext& ctx, Section& root, double d, TimeStepping& t) {
+  Section s = optional_section(ctx, root, "time");
+  t.dt_fraction = s.number_or("dt_fraction", 0.02, detail::in_open_closed(0.0, 1.0));
+  t.impact_speed = s.number_or("impact_speed", 0.0, detail::non_negative());
+  t.dt = s.number_or("dt", 0.0, detail::non_negative());
+  t.skin = d * s.number_or("skin_d", 0.1, detail::non_negative());
+  s.finish();
+}
+
+void read_shear_protocol(detail::ParseContext& ctx, Section& root, double d, Protocol& p) {
+  Section s = optional_section(ctx, root, "protocol");
+  p.seed = static_cast<std::uint64_t>(s.integer("seed", false, detail::non_negative()).value_or(1));
+  p.initial_packing_fraction = s.number_or("initial_packing_fraction", 0.3, detail::in_open(0.0, 0.6));
+  p.compaction_max_time = s.number_or("compaction_max_time", 2.0, detail::positive());
+  p.compaction_ke_ratio = s.number_or("compaction_ke_ratio", 1e-6, detail::positive());
+  p.preshear_strain = s.number_or("preshear_strain", 5.0, detail::non_negative());
+  p.max_strain = s.number_or("max_strain", 50.0, detail::positive());
+  p.max_preshear_strain = s.number_or("max_preshear_strain", p.max_preshear_strain,
+                                      detail::non_negative());
+  p.stop_intruder_distance = d * s.number_or("stop_intruder_distance_d", 2.0, detail::non_negative());
+  s.finish();
+}
+
+void read_shear_output(detail::ParseContext& ctx, Section& root, ShearCase& sc) {
+  Section s = optional_section(ctx, root, "output");
+  // Intervals in strain units keep output density the same across U.
+  const double h = sc.geometry.bed_height;
+  const double strain_time = h / sc.driving.top_velocity;
+  auto& o = sc.output;
+  o.frame_interval = strain_time * s.number_or("frame_interval_strain", 0.25, detail::positive());
+  o.wall_interval = strain_time * s.number_or("wall_interval_strain", 0.025, detail::positive());
+  o.contacts = s.boolean("contacts").value_or(true);
+  s.finish();
+}
+
 void read_shear(detail::ParseContext& ctx, Section& root, Case& c) {
   auto& sc = c.shear;
-  auto section = [&](const char* name) {
-    const toml::table* t = root.table(name, false);
-    return Section(ctx, t, name, t != nullptr ? line_of(*t) : 0);
-  };
-  {
-    Section s = section("geometry");
-    auto& g = sc.geometry;
-    g.diameter = s.number_or("diameter", 0.009, detail::positive());
-    const double d = g.diameter;
-    g.radius_spread = s.number_or("radius_spread", 0.1, detail::in_open(-1e-12, 1.0));
-    g.box_x = d * s.number_or("box_x_d", 20.0, detail::positive());
-    g.box_z = d * s.number_or("box_z_d", 20.0, detail::positive());
-    g.bed_height = d * s.number_or("bed_height_d", 15.0, detail::positive());
-    g.wall_sphere_diameter = d * s.number_or("wall_sphere_diameter_d", 1.0, detail::positive());
-    g.fin_spacing = d * s.number_or("fin_spacing_d", 5.0, detail::non_negative());
-    s.finish();
-  }
+  read_shear_geometry(ctx, root, sc.geometry);
   const double d = sc.geometry.diameter;
-  {
-    Section s = section("particles");
-    auto& p = sc.particles;
-    p.bed_material = s.string("bed", true).value_or("");
-    p.intruder_material = s.string("intruder", true).value_or("");
-    p.wall_material = s.string("wall", false).value_or(p.bed_material);
-    p.intruder_count = static_cast<int>(s.integer("intruder_count", false, detail::non_negative()).value_or(8));
-    p.intruder_top_clearance = d * s.number_or("intruder_top_clearance_d", 2.0, detail::non_negative());
-    p.intruder_region_fraction = s.number_or("intruder_region_fraction", 1.0 / 3.0, detail::in_open_closed(0.0, 1.0));
-    s.finish();
-  }
-  {
-    Section s = section("driving");
-    auto& dr = sc.driving;
-    dr.top_velocity = s.number("top_velocity", true, detail::positive()).value_or(1.0);
-    const auto b = s.string("boundary", false, {"constant_pressure", "constant_volume"});
-    dr.boundary = b.value_or("constant_pressure") == "constant_volume" ? Boundary::constant_volume
-                                                                       : Boundary::constant_pressure;
-    dr.pressure = s.number("pressure", true, detail::positive()).value_or(78.0);
-    s.finish();
-  }
-  {
-    Section s = section("gravity");
-    const auto m = s.string("mode", false, {"modified", "intruder_weight", "full"}).value_or("modified");
-    sc.gravity.mode = m == "full"              ? GravityMode::full
-                      : m == "intruder_weight" ? GravityMode::intruder_weight
-                                               : GravityMode::modified;
-    sc.gravity.g = s.number_or("g", 9.81, detail::positive());
-    s.finish();
-  }
-  {
-    Section s = section("time");
-    auto& t = sc.time;
-    t.dt_fraction = s.number_or("dt_fraction", 0.02, detail::in_open_closed(0.0, 1.0));
-    t.impact_speed = s.number_or("impact_speed", 0.0, detail::non_negative());
-    t.dt = s.number_or("dt", 0.0, detail::non_negative());
-    t.skin = d * s.number_or("skin_d", 0.1, detail::non_negative());
-    s.finish();
-  }
-  {
-    Section s = section("protocol");
-    auto& p = sc.protocol;
-    p.seed = static_cast<std::uint64_t>(s.integer("seed", false, detail::non_negative()).value_or(1));
-    p.initial_packing_fraction = s.number_or("initial_packing_fraction", 0.3, detail::in_open(0.0, 0.6));
-    p.compaction_max_time = s.number_or("compaction_max_time", 2.0, detail::positive());
-    p.compaction_ke_ratio = s.number_or("compaction_ke_ratio", 1e-6, detail::positive());
-    p.preshear_strain = s.number_or("preshear_strain", 5.0, detail::non_negative());
-    p.max_strain = s.number_or("max_strain", 50.0, detail::positive());
-    p.max_preshear_strain = s.number_or("max_preshear_strain", p.max_preshear_strain,
-                                        detail::non_negative());
-    p.stop_intruder_distance = d * s.number_or("stop_intruder_distance_d", 2.0, detail::non_negative());
-    s.finish();
-  }
-  {
-    Section s = section("output");
-    // Intervals in strain units keep output density the same across U.
-    const double h = sc.geometry.bed_height;
-    const double strain_time = h / sc.driving.top_velocity;
-    auto& o = sc.output;
-    o.frame_interval = strain_time * s.number_or("frame_interval_strain", 0.25, detail::positive());
-    o.wall_interval = strain_time * s.number_or("wall_interval_strain", 0.025, detail::positive());
-    o.contacts = s.boolean("contacts").value_or(true);
-    s.finish();
-  }
+  read_shear_particles(ctx, root, d, sc.particles);
+  read_shear_driving(ctx, root, sc.driving);
+  read_shear_gravity(ctx, root, sc.gravity);
+  read_shear_time(ctx, root, d, sc.time);
+  read_shear_protocol(ctx, root, d, sc.protocol);
+  read_shear_output(ctx, root, sc);
 }
 
 CollisionBody read_body(detail::ParseContext& ctx, Section& parent, const char* key, bool wall) {

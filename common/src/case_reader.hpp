@@ -1,81 +1,16 @@
 #pragma once
-// A reading cursor over one TOML table that records which keys were asked
-// for, so unknown keys can be reported with the closest known one, and which
-// line every key came from, so later cross-field checks can name it.
-#include <toml++/toml.h>
-
-#include <functional>
-#include <map>
-#include <optional>
-#include <set>
-#include <string>
-#include <vector>
-
-#include "dembench/error.hpp"
+// The case and campaign readers use the suite's one typed TOML reader under
+// their historical names.
+#include "dembench/toml_reader.hpp"
 
 namespace dembench::detail {
-
-struct ParseContext {
-  std::string file;
-  std::vector<CaseIssue> issues;
-  std::map<std::string, int> lines;  // dotted key -> line
-  void add(int line, const std::string& key, const std::string& message) {
-    issues.push_back({file, line, key, message});
-  }
-  [[nodiscard]] int line_of(const std::string& key) const {
-    auto it = lines.find(key);
-    return it == lines.end() ? 0 : it->second;
-  }
-};
-
-// A predicate on a number and the sentence that explains a failure.
-struct Rule {
-  std::function<bool(double)> ok;
-  std::string requirement;  // e.g. "must be positive"
-};
-Rule positive();
-Rule non_negative();
-Rule in_open_closed(double lo, double hi);   // (lo, hi]
-Rule in_open(double lo, double hi);          // (lo, hi)
-Rule at_least(double lo);
-
-class Section {
- public:
-  // `table` may be null (section absent): every read then yields its default.
-  Section(ParseContext& ctx, const toml::table* table, std::string prefix, int line);
-
-  std::optional<double> number(const std::string& key, bool required,
-                               std::optional<Rule> rule = std::nullopt);
-  double number_or(const std::string& key, double fallback, std::optional<Rule> rule = std::nullopt);
-  std::optional<std::string> string(const std::string& key, bool required,
-                                    const std::vector<std::string>& choices = {});
-  std::optional<bool> boolean(const std::string& key);
-  std::optional<long long> integer(const std::string& key, bool required,
-                                   std::optional<Rule> rule = std::nullopt);
-  std::optional<std::array<double, 3>> vector3(const std::string& key, bool required);
-  // A sub-table; marks the key known.
-  const toml::table* table(const std::string& key, bool required);
-  // Every key of the table that is itself a table (e.g. [materials.*]).
-  std::vector<std::pair<std::string, const toml::table*>> subtables();
-  // Declares a key as known without reading it (read elsewhere).
-  void known(const std::string& key) { known_.insert(key); }
-  // Reports keys present but never asked for.
-  void finish();
-
-  [[nodiscard]] std::string full(const std::string& key) const;
-  [[nodiscard]] int line() const { return line_; }
-  [[nodiscard]] bool present() const { return table_ != nullptr; }
-
- private:
-  const toml::node* get(const std::string& key);
-  void wrong_type(const std::string& key, const toml::node& n, const char* expected);
-  ParseContext& ctx_;
-  const toml::table* table_;
-  std::string prefix_;
-  int line_;
-  std::set<std::string> known_;
-};
-
-std::string closest(const std::string& key, const std::set<std::string>& candidates);
-
+using toml_reader::at_least;
+using toml_reader::closest;
+using toml_reader::in_open;
+using toml_reader::in_open_closed;
+using toml_reader::non_negative;
+using toml_reader::ParseContext;
+using toml_reader::positive;
+using toml_reader::Rule;
+using toml_reader::Section;
 }  // namespace dembench::detail

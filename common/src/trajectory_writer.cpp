@@ -39,6 +39,104 @@ void check_frame_shape(const Frame& f, std::size_t n, const std::string& file) {
         "the trajectory has {} particles.",
         file, f.time, f.position.size(), f.velocity.size(), f.angular_velocity.size(), n));
 }
+
+void check_particle_columns(const ParticleTable& p, const std::filesystem::path& path) {
+  const auto n = p.size();
+  if (p.kind.size() != n || p.radius.size() != n || p.density.size() != n ||
+      p.material.size() != n)
+    throw SchemaError(fmt::format("{}: the particle table's columns have different lengths.",
+                                  path.string()));
+}
+
+void write_root_attrs(hid_t root, const TrajectoryHeader& header, const h5::Where& w) {
+  h5::write_attr_string(root, "schema", kTrajectorySchemaName, w);
+  h5::write_attr_ints(root, "schema_version",
+                      {kTrajectorySchemaVersion[0], kTrajectorySchemaVersion[1]}, w);
+  h5::write_attr_string(root, "engine", header.engine, w);
+  h5::write_attr_string(root, "engine_version", header.engine_version, w);
+  h5::write_attr_string(root, "case_name", header.case_name, w);
+  h5::write_attr_string(root, "case_sha256", header.case_sha256, w);
+  h5::write_attr_string(root, "units", "SI", w);
+  h5::write_attr_string(root, "created_utc", header.created_utc, w);
+}
+
+// /case as a fixed-length scalar string: readable by h5dump and h5py alike.
+void write_case_text(hid_t root, const std::string& case_text, const h5::Where& w) {
+  h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), std::max<std::size_t>(case_text.size(), 1));
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  h5::Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  h5::Handle ds(H5Dcreate2(root, "case", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                           H5P_DEFAULT),
+                H5Dclose);
+  std::string text = case_text.empty() ? std::string(1, '\0') : case_text;
+  if (!ds.valid() || H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+    w.fail("dataset '/case'", "could not be written");
+}
+
+void write_box(hid_t root, const Box& box, const h5::Where& w) {
+  auto g = h5::create_group(root, "box", w);
+  h5::write_attr_double(g.get(), "Lx", box.lx, w);
+  h5::write_attr_double(g.get(), "Lz", box.lz, w);
+  h5::write_attr_ints(g.get(), "periodic", {box.periodic_x ? 1 : 0, 0, box.periodic_z ? 1 : 0}, w);
+  h5::write_attr_double(g.get(), "y_min", box.y_min, w);
+  h5::write_attr_double(g.get(), "y_max", box.y_max, w);
+}
+
+void write_particles(hid_t root, const ParticleTable& p, const h5::Where& w) {
+  auto g = h5::create_group(root, "particles", w);
+  const hsize_t n = p.size();
+  std::vector<signed char> kind(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) kind[i] = static_cast<signed char>(p.kind[i]);
+  h5::write_vector(g.get(), "id", H5T_NATIVE_INT64, p.id.data(), {n}, w);
+  h5::write_vector(g.get(), "kind", H5T_NATIVE_SCHAR, kind.data(), {n}, w);
+  h5::write_vector(g.get(), "radius", H5T_NATIVE_DOUBLE, p.radius.data(), {n}, w);
+  h5::write_vector(g.get(), "density", H5T_NATIVE_DOUBLE, p.density.data(), {n}, w);
+  h5::write_vector(g.get(), "material", H5T_NATIVE_INT32, p.material.data(), {n}, w);
+  h5::write_attr_strings(g.get(), "material_names", p.material_names, w);
+}
+
+void create_frame_datasets(hid_t root, hsize_t n, const h5::Where& w, h5::Handle& group,
+                           h5::Handle& time, h5::Handle& position, h5::Handle& velocity,
+                           h5::Handle& angvel) {
+  // About 256 KiB per chunk: one frame of a shear cell, thousands of frames
+  // of a two-body collision (one tiny chunk per frame made those slow).
+  const hsize_t frames_per_chunk = std::max<hsize_t>(1, (256 * 1024) / (24 * std::max<hsize_t>(n, 1)));
+  group = h5::create_group(root, "frames", w);
+  time = h5::create_extendible(group.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
+  position = h5::create_extendible(group.get(), "position", H5T_IEEE_F64LE, {n, 3},
+                                   frames_per_chunk, true, w);
+  velocity = h5::create_extendible(group.get(), "velocity", H5T_IEEE_F64LE, {n, 3},
+                                   frames_per_chunk, true, w);
+  angvel = h5::create_extendible(group.get(), "angular_velocity", H5T_IEEE_F64LE, {n, 3},
+                                 frames_per_chunk, true, w);
+}
+
+void create_contact_datasets(hid_t root, const h5::Where& w, h5::Handle& group,
+                             h5::Handle& offset, h5::Handle& pair, h5::Handle& overlap,
+                             h5::Handle& fnormal, h5::Handle& ftangential) {
+  group = h5::create_group(root, "contacts", w);
+  offset = h5::create_extendible(group.get(), "offset", H5T_STD_I64LE, {}, 256, false, w);
+  const long long zero = 0;
+  h5::append_rows(offset.get(), H5T_NATIVE_LLONG, &zero, 1, w, "/contacts/offset");
+  pair = h5::create_extendible(group.get(), "pair", H5T_STD_I64LE, {2}, 4096, true, w);
+  overlap = h5::create_extendible(group.get(), "overlap", H5T_IEEE_F64LE, {}, 4096, true, w);
+  fnormal = h5::create_extendible(group.get(), "force_normal", H5T_IEEE_F64LE, {3}, 4096,
+                                  true, w);
+  ftangential = h5::create_extendible(group.get(), "force_tangential", H5T_IEEE_F64LE, {3},
+                                      4096, true, w);
+}
+
+void create_wall_datasets(hid_t root, WallForceSampling sampling, const h5::Where& w,
+                          h5::Handle& group, h5::Handle& time, h5::Handle& top,
+                          h5::Handle& top_force, h5::Handle& bottom_force) {
+  group = h5::create_group(root, "walls", w);
+  h5::write_attr_string(group.get(), "force_sampling", to_string(sampling), w);
+  time = h5::create_extendible(group.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
+  top = h5::create_extendible(group.get(), "top_position", H5T_IEEE_F64LE, {3}, 1024, false, w);
+  top_force = h5::create_extendible(group.get(), "top_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
+  bottom_force = h5::create_extendible(group.get(), "bottom_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
+}
 }  // namespace
 
 struct TrajectoryWriter::Impl {
@@ -66,10 +164,7 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, Trajectory
   m.partial_path += ".partial";
   m.where.file = m.partial_path.string();
   m.n = p.size();
-  if (p.kind.size() != m.n || p.radius.size() != m.n || p.density.size() != m.n ||
-      p.material.size() != m.n)
-    throw SchemaError(fmt::format("{}: the particle table's columns have different lengths.",
-                                  path.string()));
+  check_particle_columns(p, path);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   std::error_code ec;
   std::filesystem::remove(m.partial_path, ec);
@@ -80,76 +175,15 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, Trajectory
   const hid_t root = m.file.get();
   const auto& w = m.where;
   if (header.created_utc.empty()) header.created_utc = utc_now();
-  h5::write_attr_string(root, "schema", kTrajectorySchemaName, w);
-  h5::write_attr_ints(root, "schema_version",
-                      {kTrajectorySchemaVersion[0], kTrajectorySchemaVersion[1]}, w);
-  h5::write_attr_string(root, "engine", header.engine, w);
-  h5::write_attr_string(root, "engine_version", header.engine_version, w);
-  h5::write_attr_string(root, "case_name", header.case_name, w);
-  h5::write_attr_string(root, "case_sha256", header.case_sha256, w);
-  h5::write_attr_string(root, "units", "SI", w);
-  h5::write_attr_string(root, "created_utc", header.created_utc, w);
-  {
-    // /case as a fixed-length scalar string: readable by h5dump and h5py alike.
-    h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), std::max<std::size_t>(header.case_text.size(), 1));
-    H5Tset_cset(type.get(), H5T_CSET_UTF8);
-    h5::Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    h5::Handle ds(H5Dcreate2(root, "case", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                             H5P_DEFAULT),
-                  H5Dclose);
-    std::string text = header.case_text.empty() ? std::string(1, '\0') : header.case_text;
-    if (!ds.valid() || H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
-      w.fail("dataset '/case'", "could not be written");
-  }
-  {
-    auto g = h5::create_group(root, "box", w);
-    h5::write_attr_double(g.get(), "Lx", box.lx, w);
-    h5::write_attr_double(g.get(), "Lz", box.lz, w);
-    h5::write_attr_ints(g.get(), "periodic", {box.periodic_x ? 1 : 0, 0, box.periodic_z ? 1 : 0}, w);
-    h5::write_attr_double(g.get(), "y_min", box.y_min, w);
-    h5::write_attr_double(g.get(), "y_max", box.y_max, w);
-  }
-  {
-    auto g = h5::create_group(root, "particles", w);
-    const hsize_t n = m.n;
-    std::vector<signed char> kind(m.n);
-    for (std::size_t i = 0; i < m.n; ++i) kind[i] = static_cast<signed char>(p.kind[i]);
-    h5::write_vector(g.get(), "id", H5T_NATIVE_INT64, p.id.data(), {n}, w);
-    h5::write_vector(g.get(), "kind", H5T_NATIVE_SCHAR, kind.data(), {n}, w);
-    h5::write_vector(g.get(), "radius", H5T_NATIVE_DOUBLE, p.radius.data(), {n}, w);
-    h5::write_vector(g.get(), "density", H5T_NATIVE_DOUBLE, p.density.data(), {n}, w);
-    h5::write_vector(g.get(), "material", H5T_NATIVE_INT32, p.material.data(), {n}, w);
-    h5::write_attr_strings(g.get(), "material_names", p.material_names, w);
-  }
-  const hsize_t n = m.n;
-  // About 256 KiB per chunk: one frame of a shear cell, thousands of frames
-  // of a two-body collision (one tiny chunk per frame made those slow).
-  const hsize_t frames_per_chunk = std::max<hsize_t>(1, (256 * 1024) / (24 * std::max<hsize_t>(n, 1)));
-  m.frames = h5::create_group(root, "frames", w);
-  m.time = h5::create_extendible(m.frames.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
-  m.position = h5::create_extendible(m.frames.get(), "position", H5T_IEEE_F64LE, {n, 3},
-                                     frames_per_chunk, true, w);
-  m.velocity = h5::create_extendible(m.frames.get(), "velocity", H5T_IEEE_F64LE, {n, 3},
-                                     frames_per_chunk, true, w);
-  m.angvel = h5::create_extendible(m.frames.get(), "angular_velocity", H5T_IEEE_F64LE, {n, 3},
-                                   frames_per_chunk, true, w);
-  m.contacts = h5::create_group(root, "contacts", w);
-  m.offset = h5::create_extendible(m.contacts.get(), "offset", H5T_STD_I64LE, {}, 256, false, w);
-  const long long zero = 0;
-  h5::append_rows(m.offset.get(), H5T_NATIVE_LLONG, &zero, 1, w, "/contacts/offset");
-  m.pair = h5::create_extendible(m.contacts.get(), "pair", H5T_STD_I64LE, {2}, 4096, true, w);
-  m.overlap = h5::create_extendible(m.contacts.get(), "overlap", H5T_IEEE_F64LE, {}, 4096, true, w);
-  m.fnormal = h5::create_extendible(m.contacts.get(), "force_normal", H5T_IEEE_F64LE, {3}, 4096,
-                                    true, w);
-  m.ftangential = h5::create_extendible(m.contacts.get(), "force_tangential", H5T_IEEE_F64LE, {3},
-                                        4096, true, w);
-  m.walls = h5::create_group(root, "walls", w);
-  h5::write_attr_string(m.walls.get(), "force_sampling", to_string(header.wall_force_sampling), w);
-  m.wtime = h5::create_extendible(m.walls.get(), "time", H5T_IEEE_F64LE, {}, 1024, false, w);
-  m.wtop = h5::create_extendible(m.walls.get(), "top_position", H5T_IEEE_F64LE, {3}, 1024, false, w);
-  m.wtopf = h5::create_extendible(m.walls.get(), "top_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
-  m.wbotf = h5::create_extendible(m.walls.get(), "bottom_force", H5T_IEEE_F64LE, {3}, 1024, false, w);
+  write_root_attrs(root, header, w);
+  write_case_text(root, header.case_text, w);
+  write_box(root, box, w);
+  write_particles(root, p, w);
+  create_frame_datasets(root, m.n, w, m.frames, m.time, m.position, m.velocity, m.angvel);
+  create_contact_datasets(root, w, m.contacts, m.offset, m.pair, m.overlap, m.fnormal,
+                          m.ftangential);
+  create_wall_datasets(root, header.wall_force_sampling, w, m.walls, m.wtime, m.wtop, m.wtopf,
+                       m.wbotf);
 }
 
 TrajectoryWriter::~TrajectoryWriter() = default;  // without close(): only NAME.partial remains

@@ -13,29 +13,44 @@ using detail::kFree;
 using detail::kFrozen;
 using detail::kTop;
 
+namespace {
+
+void check_config(const Config& cfg, std::size_t particle_count) {
+  if (!(cfg.dt > 0.0)) throw Error("rdem: the time step must be positive.");
+  if (cfg.skin < 0.0) throw Error("rdem: the neighbour skin must not be negative.");
+  if (cfg.materials.empty()) throw Error("rdem: at least one material is required.");
+  if (!(cfg.restitution > 0.0 && cfg.restitution <= 1.0))
+    throw Error("rdem: the restitution coefficient must lie in (0, 1].");
+  if (particle_count > static_cast<std::size_t>(INT32_MAX))
+    throw Error("rdem: too many particles for 32-bit indices.");
+}
+
+// Row-major nm x nm tables over material pairs (a, b).
+void fill_pair_tables(const std::vector<Material>& materials, std::vector<double>& yeff,
+                      std::vector<double>& geff, std::vector<double>& mu) {
+  const std::size_t nm = materials.size();
+  yeff.resize(nm * nm);
+  geff.resize(nm * nm);
+  mu.resize(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) {
+      const auto& ma = materials[a];
+      const auto& mb = materials[b];
+      yeff[a * nm + b] = law::effective_youngs(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
+      geff[a * nm + b] = law::effective_shear(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
+      mu[a * nm + b] = std::min(ma.friction, mb.friction);
+    }
+}
+
+}  // namespace
+
 Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles)
     : cfg_(std::move(config)) {
-  if (!(cfg_.dt > 0.0)) throw Error("rdem: the time step must be positive.");
-  if (cfg_.skin < 0.0) throw Error("rdem: the neighbour skin must not be negative.");
-  if (cfg_.materials.empty()) throw Error("rdem: at least one material is required.");
-  if (!(cfg_.restitution > 0.0 && cfg_.restitution <= 1.0))
-    throw Error("rdem: the restitution coefficient must lie in (0, 1].");
-  if (particles.size() > static_cast<std::size_t>(INT32_MAX))
-    throw Error("rdem: too many particles for 32-bit indices.");
+  check_config(cfg_, particles.size());
   nmat_ = static_cast<int>(cfg_.materials.size());
   if (nmat_ > 255) throw Error("rdem: at most 255 materials are supported.");
   const auto nm = static_cast<std::size_t>(nmat_);
-  pair_yeff_.resize(nm * nm);
-  pair_geff_.resize(nm * nm);
-  pair_mu_.resize(nm * nm);
-  for (std::size_t a = 0; a < nm; ++a)
-    for (std::size_t b = 0; b < nm; ++b) {
-      const auto& ma = cfg_.materials[a];
-      const auto& mb = cfg_.materials[b];
-      pair_yeff_[a * nm + b] = law::effective_youngs(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
-      pair_geff_[a * nm + b] = law::effective_shear(ma.youngs, ma.poisson, mb.youngs, mb.poisson);
-      pair_mu_[a * nm + b] = std::min(ma.friction, mb.friction);
-    }
+  fill_pair_tables(cfg_.materials, pair_yeff_, pair_geff_, pair_mu_);
   beta_ = law::damping_beta(cfg_.restitution);
 
   const std::size_t n = particles.size();

@@ -13,8 +13,8 @@ void check_beta(const Criteria& cr, const std::vector<Row>& rows, EngineAnalysis
   CheckResult r = base(c, ea.engine);
   const double expected = c.number("expected"), tol = c.number("tolerance");
   const double cmax = c.number("max_curvature");
-  const double sink_sigma = c.number_or("sinking_sigma", kZ95);
-  const auto min_runs = static_cast<std::size_t>(c.number_or("min_runs", 3));
+  const double sink_sigma = c.number("sinking_sigma");
+  const auto min_runs = static_cast<std::size_t>(c.number("min_runs"));
   r.criterion = fmt::format("95 % interval of β within {} ± {} and of the relative curvature "
                             "within ±{} (>= {} sinking runs)",
                             expected, tol, cmax, min_runs);

@@ -70,7 +70,7 @@ void check_collapse(const Criteria& cr, const std::vector<Row>& rows, EngineAnal
   const Criterion& c = cr.at("i_collapse");
   CheckResult r = base(c, ea.engine);
   const double max_ratio = c.number("max_ratio");
-  const auto min_runs = static_cast<std::size_t>(c.number_or("min_runs_per_density", 4));
+  const auto min_runs = static_cast<std::size_t>(c.number("min_runs_per_density"));
   std::map<double, std::vector<Pt>> by_rho;
   std::map<double, std::set<std::string>> variants;
   std::set<std::string> all_variants;
@@ -105,7 +105,7 @@ void check_collapse(const Criteria& cr, const std::vector<Row>& rows, EngineAnal
     return;
   }
   r.value = pooled_ratio(groups);
-  const auto boots = bootstrap_ratios(groups, static_cast<int>(c.number_or("bootstrap", 200)), 2024);
+  const auto boots = bootstrap_ratios(groups, static_cast<int>(c.number("bootstrap")), 2024);
   r.uncertainty = boots.size() >= 2 ? sample_sd(boots) : kNaN;
   r.detail = fmt::format("{} density group(s) used", groups.size());
   judge(r, {{"", percentile_interval(boots), {-INFINITY, max_ratio}}});

@@ -49,8 +49,8 @@ CheckResult judge_linear(const Criterion& cl, CheckResult r, FixedInertia& fi) {
 }
 
 CheckResult judge_traditional(const Criterion& ct, CheckResult r, FixedInertia& fi) {
-  const double lo = ct.number("min") - ct.number_or("tolerance", 0.0);
-  const double hi = ct.number("max") + ct.number_or("tolerance", 0.0);
+  const double lo = ct.number("min") - ct.number("tolerance");
+  const double hi = ct.number("max") + ct.number("tolerance");
   std::vector<double> dm1;
   for (double rho : fi.rho) dm1.push_back(rho - 1.0);
   const auto sinking = std::count_if(fi.y.begin(), fi.y.end(), [](double v) { return v > 0.0; });
@@ -83,9 +83,8 @@ void check_collapse_of_scalings(const Criteria& cr, const std::vector<Row>& rows
 void check_density(const Criteria& cr, const std::vector<Row>& rows, EngineAnalysis& ea) {
   const Criterion& cl = cr.at("density_linear");
   const Criterion& ct = cr.at("traditional_exponent");
-  const auto min_dens = static_cast<std::size_t>(cl.number_or("min_densities", 3));
-  const auto it = cl.number_lists.find("target_inertia");
-  const std::vector<double> targets = it == cl.number_lists.end() ? std::vector<double>{} : it->second;
+  const auto min_dens = static_cast<std::size_t>(cl.number("min_densities"));
+  const std::vector<double>& targets = cl.number_list("target_inertia");
   for (double target : targets) {
     const std::string scope = fmt::format("I = {:.4f}", target);
     FixedInertia fi = at_inertia(ea, target);
@@ -96,8 +95,8 @@ void check_density(const Criteria& cr, const std::vector<Row>& rows, EngineAnaly
         "within ±{} (>= {} densities)",
         cl.number("max_intercept_fraction"), cl.number("max_curvature"), min_dens);
     rt.criterion = fmt::format("95 % interval of n within [{}, {}]",
-                               ct.number("min") - ct.number_or("tolerance", 0.0),
-                               ct.number("max") + ct.number_or("tolerance", 0.0));
+                               ct.number("min") - ct.number("tolerance"),
+                               ct.number("max") + ct.number("tolerance"));
     if (fi.rho.size() < min_dens) {
       const std::string why = fmt::format(
           "only {} density ratio(s) have runs spanning this I; {} needed", fi.rho.size(), min_dens);
@@ -134,8 +133,8 @@ void check_collapse_of_scalings(const Criteria& cr, const std::vector<Row>& rows
   const Criterion& cc = cr.at("density_collapse");
   CheckResult rc = base(cc, ea.engine);
   const double max_ratio = cc.number("max_ratio");
-  const auto min_dens = static_cast<std::size_t>(cc.number_or("min_densities", 2));
-  const auto min_runs = static_cast<std::size_t>(cc.number_or("min_runs", 5));
+  const auto min_dens = static_cast<std::size_t>(cc.number("min_densities"));
+  const auto min_runs = static_cast<std::size_t>(cc.number("min_runs"));
   rc.criterion = fmt::format("95 % interval of scatter(Eq. 7 scaling) / scatter(traditional) "
                              "within (-∞, {}]",
                              max_ratio);
@@ -158,7 +157,7 @@ void check_collapse_of_scalings(const Criteria& cr, const std::vector<Row>& rows
   std::mt19937_64 rng(99);
   std::uniform_int_distribution<std::size_t> pick(0, all.size() - 1);
   std::vector<double> boots;
-  for (int b = 0; b < static_cast<int>(cc.number_or("bootstrap", 200)); ++b) {
+  for (int b = 0; b < static_cast<int>(cc.number("bootstrap")); ++b) {
     std::vector<std::size_t> idx(all.size());
     for (auto& k : idx) k = pick(rng);
     const double v = scaling_ratio(pts, idx);

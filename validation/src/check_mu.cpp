@@ -71,7 +71,7 @@ void check_mu(const Criteria& cr, const std::vector<Row>& rows, EngineAnalysis& 
   }
   const SlopeSamples b =
       bootstrap_slopes(u, mu, std::log(i_ref), located ? ea.z_fit.i_c_samples : std::vector<double>{},
-                       static_cast<int>(c.number_or("bootstrap", 200)));
+                       static_cast<int>(c.number("bootstrap")));
   r.value = ea.mu_fit.slope_hi;
   r.uncertainty = b.hi.size() >= 2 ? sample_sd(b.hi) : kNaN;
   r.detail = fmt::format("dμ_eff/d ln I {:.3g} above I_c, {:.3g} below (95 % interval {})",

@@ -57,7 +57,7 @@ void check_transition(const Criteria& cr, const std::vector<Row>& rows, EngineAn
   const auto levels = distinct_inertia(cr, xi, xe);
   // Fitted whenever a fit exists, so the report shows what the data give
   // even when they cannot locate the breakpoint.
-  ea.z_fit = fit_power_law_transition(xi, z, static_cast<int>(clo.number_or("bootstrap", 1000)));
+  ea.z_fit = fit_power_law_transition(xi, z, static_cast<int>(clo.number("bootstrap")));
   std::string why;
   if (!ea.z_fit.ok) {
     why = fmt::format("{} runs with z and I at {} distinct I: too few for a two-segment fit",

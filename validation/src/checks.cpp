@@ -53,12 +53,12 @@ CheckResult base(const Criterion& c, const std::string& engine, const std::strin
 
 std::vector<double> distinct_inertia(const Criteria& cr, const std::vector<double>& i,
                                      const std::vector<double>& i_err) {
-  const double tol = cr.at("transition_breakpoint").number_or("distinct_relative_tolerance", 0.05);
+  const double tol = cr.at("transition_breakpoint").number("distinct_relative_tolerance");
   return distinct_levels(i, i_err, tol);
 }
 
 std::size_t min_distinct_per_side(const Criteria& cr) {
-  return static_cast<std::size_t>(cr.at("transition_breakpoint").number_or("min_distinct_per_side", 4));
+  return static_cast<std::size_t>(cr.at("transition_breakpoint").number("min_distinct_per_side"));
 }
 
 }  // namespace check_detail

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "dembench/error.hpp"
-#include "dembench/validation/plotting.hpp"
+#include "dembench/plotting.hpp"
 #include "report_parts.hpp"
 
 namespace dembench::validation {

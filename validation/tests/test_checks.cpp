@@ -3,7 +3,12 @@
 // failure), unhealthy runs enter no claim, and engines are compared.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
 #include <random>
 
 #include "dembench/error.hpp"
@@ -41,6 +46,58 @@ TEST(Checks, CriteriaFileNamesWhatEachCriterionReproduces) {
   EXPECT_EQ(c.at("density_linear").number("min_densities"), 3.0);
   EXPECT_EQ(c.at("transition_breakpoint").number("min_distinct_per_side"), 4.0);
   EXPECT_THROW(dv::parse_criteria("[x]\nmax = 1\n", "inline"), dembench::Error);
+}
+
+std::string criteria_text() {
+  std::ifstream in(dv::default_criteria_path());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string criteria_error(const std::string& text) {
+  try {
+    dv::parse_criteria(text, "edited.toml");
+  } catch (const dembench::CaseError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// One typed reader: a misspelt key is rejected with its line and the key it
+// was meant to be, and the key it replaced is reported missing, so no check
+// runs on a default the file did not state.
+TEST(Checks, CriteriaReaderRejectsUnknownAndMissingKeysByLine) {
+  const std::string text = criteria_text();
+  const auto lines_before = [&](const std::string& key) {
+    return 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find(key)), '\n');
+  };
+  // The key's own line, not the mention of it in `measure`.
+  const std::string key_line = "\nmax_slope_above = 0.02";
+  const auto typo = criteria_error(replaced(text, key_line, "\nmax_slope_abve = 0.02"));
+  EXPECT_NE(typo.find(fmt::format("edited.toml:{}: key 'mu_saturation.max_slope_abve'", lines_before(key_line) + 1)),
+            std::string::npos)
+      << typo;
+  EXPECT_NE(typo.find("did you mean 'max_slope_above'?"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("key 'mu_saturation.max_slope_above': is required but missing."), std::string::npos) << typo;
+
+  const auto table = criteria_error(replaced(text, "[phi_at_breakpoint]", "[phi_at_brekpoint]"));
+  EXPECT_NE(table.find("key 'phi_at_brekpoint': is not a criterion the checks know; did you mean "
+                       "'phi_at_breakpoint'?"),
+            std::string::npos)
+      << table;
+
+  const auto kind = criteria_error(replaced(text, "target_inertia = [", "target_inertia = [\"low\", "));
+  EXPECT_NE(kind.find("key 'density_linear.target_inertia': expected an array of numbers"), std::string::npos)
+      << kind;
+  EXPECT_EQ(criteria_error(text), "no error");
 }
 
 TEST(Checks, PaperLikeCampaignReproducesEveryClaim) {

@@ -86,7 +86,7 @@ dv::ReportOptions options_for(const fs::path& dir, bool figures) {
 }
 
 bool matplotlib_available() {
-  const auto py = dv::plot_python();
+  const auto py = dembench::plot_python();
   if (py.empty()) return false;
   const auto out = dembench::capture_output({py.string(), "-c", "import matplotlib; print('mpl-ok')"});
   return out && out->find("mpl-ok") != std::string::npos;
@@ -226,7 +226,7 @@ TEST(Report, RendersInHeadlessChromium) {
   ASSERT_EQ(dembench::run_process(shot).exit_code, 0) << dembench::tail_lines(shot.log, 20);
   ASSERT_TRUE(fs::exists(dir / "screenshot.png"));
   const auto verdict = dembench::capture_output(
-      {dv::plot_python().string(),
+      {dembench::plot_python().string(),
        (fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "tests" / "check_screenshot.py").string(),
        (dir / "screenshot.png").string()});
   ASSERT_TRUE(verdict.has_value());

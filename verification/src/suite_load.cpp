@@ -1,9 +1,13 @@
-// Reading criteria.toml and expanding each test into its collision cases.
+// Reading criteria.toml (through the suite's one typed TOML reader, so an
+// unknown or misspelt key is an error naming its file and line) and
+// expanding each test into its collision cases.
+#include <algorithm>
+
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "dembench/campaign.hpp"
 #include "dembench/error.hpp"
+#include "dembench/toml_reader.hpp"
 #include "dembench/verification/suite.hpp"
 
 namespace fs = std::filesystem;
@@ -22,95 +26,73 @@ std::string Criterion::note_for(const std::string& engine_name) const {
 
 namespace {
 
-[[noreturn]] void fail(const fs::path& file, const toml::node* node, const std::string& key,
-                       const std::string& message) {
-  const int line = node != nullptr ? static_cast<int>(node->source().begin.line) : 0;
-  throw CaseError({{file.string(), line, key, message}});
+using toml_reader::non_negative;
+using toml_reader::ParseContext;
+using toml_reader::Section;
+
+const std::vector<std::string> kQuantities{
+    "max_overlap", "max_force", "contact_time", "restitution", "tangential_velocity", "spin",
+    "coulomb_impulse_ratio", "contact_time_ratio_to_reference", "tangential_velocity_vs_reference",
+    "spin_vs_reference"};
+
+TestSpec read_test(ParseContext& ctx, const toml::table& t, const fs::path& project_root) {
+  Section s(ctx, &t, "test", toml_reader::line_of(t));
+  TestSpec spec;
+  spec.number = static_cast<int>(s.integer("number", true, toml_reader::at_least(1)).value_or(0));
+  spec.title = s.string("title", true).value_or("");
+  spec.sweep = s.string("sweep", false, {"restitution", "incidence"}).value_or("");
+  for (const auto& p : s.strings("files", true).value_or(std::vector<std::string>{})) {
+    const fs::path full = project_root / p;
+    if (!fs::exists(full))
+      ctx.add(ctx.line_of("test.files"), s.full("files"), fmt::format("names '{}', which does not exist.", full.string()));
+    spec.files.push_back(full);
+  }
+  s.finish();
+  return spec;
 }
 
-std::string need_string(const fs::path& file, const toml::table& t, const std::string& key,
-                        const std::string& where) {
-  const auto v = t[key].value<std::string>();
-  if (!v) fail(file, &t, where + "." + key, "is required and must be a string.");
-  return *v;
+std::map<std::string, EngineOverride> read_overrides(ParseContext& ctx, Section& parent) {
+  std::map<std::string, EngineOverride> out;
+  const toml::table* engines = parent.table("engine", false);
+  Section es(ctx, engines, parent.full("engine"), engines != nullptr ? toml_reader::line_of(*engines) : parent.line());
+  for (const auto& [name, table] : es.subtables()) {
+    Section e(ctx, table, es.full(name), toml_reader::line_of(*table));
+    out[name] = {e.number("tolerance", true, non_negative()).value_or(0.0), e.string("note", true).value_or("")};
+    e.finish();
+  }
+  es.finish();
+  return out;
 }
 
-double need_number(const fs::path& file, const toml::table& t, const std::string& key,
-                   const std::string& where) {
-  const auto v = t[key].value<double>();
-  if (!v || *v < 0) fail(file, &t, where + "." + key, "is required and must be a number >= 0.");
-  return *v;
+Criterion read_criterion(ParseContext& ctx, const toml::table& t) {
+  Criterion c;
+  Section s(ctx, &t, "criterion", toml_reader::line_of(t));
+  c.name = s.string("name", true).value_or("");
+  c.quantity = s.string("quantity", true, kQuantities).value_or("");
+  c.error = s.string("error", true, {"relative", "maw"}).value_or("");
+  c.applies = s.string("applies", true, {"all", "sliding", "sticking"}).value_or("");
+  c.tolerance = s.number("tolerance", true, non_negative()).value_or(0.0);
+  c.source = s.string("source", true).value_or("");
+  for (const long long n : s.integers("tests", true).value_or(std::vector<long long>{}))
+    c.tests.push_back(static_cast<int>(n));
+  c.engine = read_overrides(ctx, s);
+  s.finish();
+  return c;
 }
 
 }  // namespace
 
 Suite load_suite(const fs::path& criteria_file, const fs::path& project_root) {
-  toml::table root;
-  try {
-    root = toml::parse_file(criteria_file.string());
-  } catch (const toml::parse_error& e) {
-    throw CaseError({{criteria_file.string(), static_cast<int>(e.source().begin.line), "",
-                      std::string(e.description())}});
-  }
+  const toml::table root_table = toml_reader::parse_file(criteria_file);
+  ParseContext ctx;
+  ctx.file = criteria_file.string();
+  Section root(ctx, &root_table, "", 1);
   Suite s;
   s.file = criteria_file;
-  const toml::array* tests = root["test"].as_array();
-  if (tests == nullptr || tests->empty()) fail(criteria_file, &root, "test", "needs at least one [[test]] table.");
-  for (const auto& node : *tests) {
-    const toml::table* t = node.as_table();
-    if (t == nullptr) fail(criteria_file, &node, "test", "must be an array of tables.");
-    TestSpec spec;
-    spec.number = static_cast<int>(need_number(criteria_file, *t, "number", "test"));
-    const std::string where = fmt::format("test[{}]", spec.number);
-    spec.title = need_string(criteria_file, *t, "title", where);
-    spec.sweep = (*t)["sweep"].value_or(std::string{});
-    if (!spec.sweep.empty() && spec.sweep != "restitution" && spec.sweep != "incidence")
-      fail(criteria_file, t, where + ".sweep", "must be \"restitution\" or \"incidence\".");
-    const toml::array* files = (*t)["files"].as_array();
-    if (files == nullptr || files->empty()) fail(criteria_file, t, where + ".files", "must list at least one case file.");
-    for (const auto& f : *files) {
-      const auto p = f.value<std::string>();
-      if (!p) fail(criteria_file, &f, where + ".files", "must be strings.");
-      const fs::path full = project_root / *p;
-      if (!fs::exists(full)) fail(criteria_file, &f, where + ".files", fmt::format("names '{}', which does not exist.", full.string()));
-      spec.files.push_back(full);
-    }
-    s.tests.push_back(std::move(spec));
-  }
-  const toml::array* criteria = root["criterion"].as_array();
-  if (criteria == nullptr || criteria->empty()) fail(criteria_file, &root, "criterion", "needs at least one [[criterion]] table.");
-  static const std::vector<std::string> quantities{
-      "max_overlap", "max_force", "contact_time", "restitution", "tangential_velocity", "spin", "coulomb_impulse_ratio",
-      "contact_time_ratio_to_reference", "tangential_velocity_vs_reference", "spin_vs_reference"};
-  for (const auto& node : *criteria) {
-    const toml::table* t = node.as_table();
-    if (t == nullptr) fail(criteria_file, &node, "criterion", "must be an array of tables.");
-    Criterion c;
-    c.name = need_string(criteria_file, *t, "name", "criterion");
-    const std::string where = "criterion." + c.name;
-    c.quantity = need_string(criteria_file, *t, "quantity", where);
-    if (std::find(quantities.begin(), quantities.end(), c.quantity) == quantities.end())
-      fail(criteria_file, t, where + ".quantity", fmt::format("'{}' is not a known quantity.", c.quantity));
-    c.error = need_string(criteria_file, *t, "error", where);
-    if (c.error != "relative" && c.error != "maw") fail(criteria_file, t, where + ".error", "must be \"relative\" or \"maw\".");
-    c.applies = need_string(criteria_file, *t, "applies", where);
-    if (c.applies != "all" && c.applies != "sliding" && c.applies != "sticking")
-      fail(criteria_file, t, where + ".applies", "must be \"all\", \"sliding\" or \"sticking\".");
-    c.tolerance = need_number(criteria_file, *t, "tolerance", where);
-    c.source = need_string(criteria_file, *t, "source", where);
-    if (const toml::array* nums = (*t)["tests"].as_array())
-      for (const auto& n : *nums) c.tests.push_back(static_cast<int>(n.value_or(0)));
-    if (c.tests.empty()) fail(criteria_file, t, where + ".tests", "must list the test numbers it applies to.");
-    if (const toml::table* eng = (*t)["engine"].as_table())
-      for (const auto& [name, sub] : *eng) {
-        const toml::table* et = sub.as_table();
-        if (et == nullptr) fail(criteria_file, &sub, where + ".engine", "must hold one table per engine.");
-        const std::string ew = where + ".engine." + std::string(name.str());
-        c.engine[std::string(name.str())] = {need_number(criteria_file, *et, "tolerance", ew),
-                                             need_string(criteria_file, *et, "note", ew)};
-      }
-    s.criteria.push_back(std::move(c));
-  }
+  for (const toml::table* t : root.tables("test", true)) s.tests.push_back(read_test(ctx, *t, project_root));
+  for (const toml::table* t : root.tables("criterion", true)) s.criteria.push_back(read_criterion(ctx, *t));
+  root.finish();
+  toml_reader::throw_if_issues(ctx);
   return s;
 }
 

@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <unistd.h>
+
+#include "dembench/error.hpp"
 
 #include "dembench/verification/impact.hpp"
 #include "dembench/verification/suite.hpp"
@@ -122,4 +127,42 @@ TEST(Suite, EveryTestHasItsCasesAndEveryCriterionItsSource) {
     EXPECT_FALSE(c.source.empty()) << c.name;
     EXPECT_GT(c.tolerance, 0.0) << c.name;
   }
+}
+
+namespace {
+std::string suite_error(const std::string& from, const std::string& to) {
+  std::ifstream in(kSource / "verification/criteria.toml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const auto at = text.find(from);
+  if (at == std::string::npos) return "the edit did not apply";
+  text.replace(at, from.size(), to);
+  const fs::path file = fs::temp_directory_path() / ("dembench_suite_" + std::to_string(::getpid()) + ".toml");
+  std::ofstream(file) << text;
+  std::string what = "no error";
+  try {
+    load_suite(file, kSource);
+  } catch (const CaseError& e) {
+    what = e.what();
+  }
+  fs::remove(file);
+  return what;
+}
+}  // namespace
+
+// The suite's criteria go through the one typed reader: a misspelt key names
+// its line and the key it was meant to be; a value outside its choices names
+// them.
+TEST(SuiteFile, UnknownKeysAndBadChoicesAreRejectedByLine) {
+  const auto typo = suite_error("tolerance = 0.015\nnote", "tolerence = 0.015\nnote");
+  EXPECT_NE(typo.find("key 'criterion.engine.yade.tolerence': is not a known key here; did you mean 'tolerance'?"),
+            std::string::npos)
+      << typo;
+  EXPECT_NE(typo.find("criterion.engine.yade.tolerance': is required but missing."), std::string::npos) << typo;
+  const auto choice = suite_error("sweep = \"restitution\"", "sweep = \"restitutions\"");
+  EXPECT_NE(choice.find("key 'test.sweep': 'restitutions' is not one of 'restitution', 'incidence'."),
+            std::string::npos)
+      << choice;
+  EXPECT_EQ(suite_error("", ""), "no error");
 }

@@ -1,6 +1,9 @@
-// Binary collisions through the adapter against the real YADE (design §9):
-// restitution against the nominal e, contact time against Hertz theory (and
-// reference_dem where it runs), gross sliding in an oblique impact.
+// What is particular to YADE's own contact law in a binary collision: the
+// normal force clamped at zero, and its force contact time against Hertz's
+// and reference_dem's (README.md, "Measured differences"). The claims every
+// engine meets on every collision case are in
+// adapters/tests/test_engine_collision.cpp; Chung & Ooi's tests, including
+// gross sliding, in verification/.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,7 +65,7 @@ void expect_nominal_restitution_and_contact_time(const dembench::Case& c,
   EXPECT_NEAR(ratio, kYadeHertzRatio09, 0.01) << c.name;
 }
 
-TEST_F(YadeCollision, IdenticalSpheresReboundWithTheNominalRestitution) {
+TEST_F(YadeCollision, NormalForceIsClampedAtZeroAndTheContactTimeIsYadesOwn) {
   const auto c = dembench::yade_test::collision_case({});
   const auto t = run(*engine_, c, "identical");
   const auto m = dembench::yade_test::measure_collision(t);
@@ -80,46 +83,6 @@ TEST_F(YadeCollision, IdenticalSpheresReboundWithTheNominalRestitution) {
   }
   EXPECT_GT(pushing, 100);
   EXPECT_GT(clamped, 0);
-}
-
-TEST_F(YadeCollision, DissimilarSpheresReboundWithTheNominalRestitution) {
-  CollisionSpec s;
-  s.b = dembench::yade_test::limestone();
-  s.rb = 0.007;
-  s.va = dembench::Vec3(3.0, 0, 0);
-  s.vb = dembench::Vec3(-6.0, 0, 0);
-  const auto c = dembench::yade_test::collision_case(s);
-  const auto m = dembench::yade_test::measure_collision(run(*engine_, c, "dissimilar"));
-  expect_nominal_restitution_and_contact_time(c, m);
-}
-
-TEST_F(YadeCollision, SphereOnAWallReboundsWithTheNominalRestitution) {
-  CollisionSpec s;
-  s.wall = true;
-  s.b = dembench::yade_test::limestone();
-  s.va = dembench::Vec3(2.0, 0, 0);
-  const auto c = dembench::yade_test::collision_case(s);
-  const auto m = dembench::yade_test::measure_collision(run(*engine_, c, "wall"));
-  expect_nominal_restitution_and_contact_time(c, m);
-}
-
-// Above tan(theta) = (7/2) mu (1 + e) the sphere slides throughout the
-// contact: Coulomb's impulse gives the rebound tangential velocity and spin.
-TEST_F(YadeCollision, ObliqueImpactInGrossSlidingFollowsCoulomb) {
-  CollisionSpec s;
-  s.wall = true;
-  const double theta = 70.0 * 3.14159265358979323846 / 180.0;
-  const double v = 3.0;
-  s.va = dembench::Vec3(v * std::cos(theta), v * std::sin(theta), 0);
-  const auto c = dembench::yade_test::collision_case(s);
-  const auto m = dembench::yade_test::measure_collision(run(*engine_, c, "oblique"));
-  const double mu = 0.3, e = c.contact.restitution;
-  const double vn = v * std::cos(theta), vt = v * std::sin(theta);
-  ASSERT_GT(std::tan(theta), 3.5 * mu * (1 + e));
-  EXPECT_NEAR(m.final_velocity_a.y(), vt - mu * (1 + e) * vn, 0.01 * vt);
-  const double spin = -2.5 * mu * (1 + e) * vn / s.ra;
-  EXPECT_NEAR(m.final_angular_velocity_a.z(), spin, 0.02 * std::abs(spin));
-  EXPECT_NEAR(m.restitution, e, 0.005 * e);
 }
 
 // YADE against reference_dem on the same case: the contact time ratio is the

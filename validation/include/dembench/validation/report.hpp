@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dembench/validation/checks.hpp"
-#include "dembench/validation/plotting.hpp"  // plot_python(), long declared here
+#include "dembench/plotting.hpp"  // plot_python(), long declared here
 
 namespace dembench::validation {
 

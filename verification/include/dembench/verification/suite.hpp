@@ -1,7 +1,8 @@
 #pragma once
 // The Chung & Ooi (2011) test suite as data (criteria.toml): its tests, the
 // case files of each, and the criteria with their tolerances and sources;
-// running it on engines and judging the results.
+// judging measured results. Running it on engines is the app's
+// (app/verify_runner.hpp).
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -86,24 +87,15 @@ struct CheckRow {
 
 struct SuiteResult {
   std::vector<std::string> engines;
+  std::string baseline;  // the engine *_vs_reference criteria compare with (the registry's reference)
   std::vector<JobResult> jobs;
   std::vector<CheckRow> checks;
   [[nodiscard]] bool all_pass() const;
   [[nodiscard]] const JobResult* find(const std::string& engine, int test, const std::string& job) const;
 };
 
-struct RunSettings {
-  std::filesystem::path out_dir;
-  int timeout_seconds = 120;
-  std::vector<int> only_tests;  // empty: all
-  std::function<void(const std::string&)> progress;  // one line per run; may be empty
-};
-
-// Runs every job of every test on every engine (in that order) and judges
-// them. Throws EngineError when an engine fails to run.
-SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engines, const RunSettings& settings);
-
-// The criteria applied to results already measured (run_suite calls this).
+// The criteria applied to results measured (the app's run_suite,
+// app/verify_runner.hpp, runs the jobs and calls this).
 std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results);
 
 // JSON of the whole result, written atomically (NAME.partial, then renamed).

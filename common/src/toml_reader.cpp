@@ -1,10 +1,13 @@
-#include "case_reader.hpp"
+#include "dembench/toml_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
 
-namespace dembench::detail {
+namespace dembench::toml_reader {
 
 Rule positive() { return {[](double v) { return v > 0.0; }, "must be positive"}; }
 Rule non_negative() { return {[](double v) { return v >= 0.0; }, "must not be negative"}; }
@@ -20,8 +23,9 @@ Rule at_least(double lo) {
   return {[lo](double v) { return v >= lo; }, fmt::format("must be at least {}", lo)};
 }
 
+int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
 namespace {
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -181,6 +185,79 @@ std::optional<std::array<double, 3>> Section::vector3(const std::string& key, bo
   return v;
 }
 
+namespace {
+
+template <typename T>
+std::optional<T> element(const toml::node& e) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (auto f = e.value_exact<double>()) return *f;
+    if (auto i = e.value_exact<int64_t>()) return static_cast<double>(*i);
+    return std::nullopt;
+  } else if constexpr (std::is_same_v<T, long long>) {
+    if (auto i = e.value_exact<int64_t>()) return static_cast<long long>(*i);
+    return std::nullopt;
+  } else {
+    return e.value_exact<std::string>();
+  }
+}
+
+}  // namespace
+
+template <typename T>
+std::optional<std::vector<T>> Section::array_of(const std::string& key, bool required, const char* what) {
+  const toml::node* n = get(key);
+  if (n == nullptr) {
+    if (required) ctx_.add(line_, full(key), "is required but missing.");
+    return std::nullopt;
+  }
+  const toml::array* a = n->as_array();
+  if (a == nullptr) {
+    wrong_type(key, *n, what);
+    return std::nullopt;
+  }
+  std::vector<T> out;
+  for (const auto& e : *a) {
+    auto v = element<T>(e);
+    if (!v) {
+      ctx_.add(line_of(e), full(key), fmt::format("expected {}, found {} in it.", what, type_name(e)));
+      return std::nullopt;
+    }
+    out.push_back(*v);
+  }
+  if (out.empty() && required) {
+    ctx_.add(line_of(*n), full(key), "must not be empty.");
+    return std::nullopt;
+  }
+  return out;
+}
+
+std::optional<std::vector<double>> Section::numbers(const std::string& key, bool required) {
+  return array_of<double>(key, required, "an array of numbers");
+}
+std::optional<std::vector<long long>> Section::integers(const std::string& key, bool required) {
+  return array_of<long long>(key, required, "an array of integers");
+}
+std::optional<std::vector<std::string>> Section::strings(const std::string& key, bool required) {
+  return array_of<std::string>(key, required, "an array of strings");
+}
+
+std::vector<const toml::table*> Section::tables(const std::string& key, bool required) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = get(key);
+  if (n == nullptr) {
+    if (required) ctx_.add(line_, full(key), fmt::format("needs at least one [[{}]] table.", full(key)));
+    return out;
+  }
+  const toml::array* a = n->as_array();
+  if (a == nullptr || !a->is_array_of_tables()) {
+    wrong_type(key, *n, "an array of tables ([[...]])");
+    return out;
+  }
+  for (const auto& e : *a) out.push_back(e.as_table());
+  if (out.empty() && required) ctx_.add(line_of(*n), full(key), fmt::format("needs at least one [[{}]] table.", full(key)));
+  return out;
+}
+
 const toml::table* Section::table(const std::string& key, bool required) {
   const toml::node* n = get(key);
   if (n == nullptr) {
@@ -220,4 +297,25 @@ void Section::finish() {
   }
 }
 
-}  // namespace dembench::detail
+toml::table parse_text(const std::string& text, const std::string& label) {
+  try {
+    return toml::parse(text, label);
+  } catch (const toml::parse_error& e) {
+    throw CaseError({{label, static_cast<int>(e.source().begin.line), "",
+                      fmt::format("this is not valid TOML: {}.", e.description())}});
+  }
+}
+
+toml::table parse_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError({{file.string(), 0, "", "cannot be opened for reading."}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_text(text.str(), file.string());
+}
+
+void throw_if_issues(ParseContext& ctx) {
+  if (!ctx.issues.empty()) throw CaseError(std::move(ctx.issues));
+}
+
+}  // namespace dembench::toml_reader

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace dembench::validation {
+namespace dembench {
 
 // $DEMBENCH_PYTHON, else /usr/bin/python3 (Debian's, with python3-matplotlib), else PATH.
 std::filesystem::path plot_python();
@@ -27,4 +27,4 @@ struct PlotScript {
 // fails or times out (the message then carries the log's last lines).
 void run_plot_script(const PlotScript& plot);
 
-}  // namespace dembench::validation
+}  // namespace dembench

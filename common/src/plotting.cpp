@@ -1,6 +1,6 @@
 // Running a matplotlib script: kept apart from the report so that every plot
 // the suite draws (report, verification) finds Python the same way.
-#include "dembench/validation/plotting.hpp"
+#include "dembench/plotting.hpp"
 
 #include <cstdlib>
 
@@ -9,7 +9,7 @@
 #include "dembench/error.hpp"
 #include "dembench/subprocess.hpp"
 
-namespace dembench::validation {
+namespace dembench {
 namespace fs = std::filesystem;
 
 fs::path plot_python() {
@@ -51,4 +51,4 @@ void run_plot_script(const PlotScript& plot) {
                             spec.log.string(), tail_lines(spec.log, 15)));
 }
 
-}  // namespace dembench::validation
+}  // namespace dembench

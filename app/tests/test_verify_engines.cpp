@@ -7,6 +7,7 @@
 
 #include "dembench/engine.hpp"
 #include "dembench/verification/suite.hpp"
+#include "verify_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace dembench;

@@ -1,13 +1,11 @@
-// Running the suite: every job on every engine, then the criteria.
-#include <chrono>
+// Judging measured impacts against the suite's criteria (criteria.toml).
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
-#include "dembench/engine.hpp"
 #include "dembench/error.hpp"
 #include "dembench/verification/suite.hpp"
 
-namespace fs = std::filesystem;
 
 namespace dembench::verification {
 
@@ -21,69 +19,6 @@ const JobResult* SuiteResult::find(const std::string& engine, int test, const st
   for (const auto& j : jobs)
     if (j.engine == engine && j.test == test && j.job == job) return &j;
   return nullptr;
-}
-
-namespace {
-
-JobResult run_job(const std::string& engine_name, const Job& job, const RunSettings& settings) {
-  const auto engine = make_engine(engine_name);
-  const fs::path dir = settings.out_dir / "runs" / engine_name / fmt::format("test{}", job.test) / job.name;
-  fs::create_directories(dir);
-  RunOptions opt;
-  opt.work_dir = dir / "work";
-  opt.timeout = std::chrono::seconds(settings.timeout_seconds);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto run = engine->run(job.spec, make_collision_state(job.spec), dir / "trajectory.h5", opt);
-  JobResult r;
-  r.engine = engine_name;
-  r.test = job.test;
-  r.job = job.name;
-  r.case_name = job.spec.name;
-  r.trajectory = run.trajectory;
-  r.theory = impact_theory(job.spec);
-  r.measured = measure_impact(read_trajectory(run.trajectory));
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!r.measured.separated)
-    throw EngineError(fmt::format("{} did not separate the bodies of '{}' within the case's duration; see {}.",
-                                  engine_name, job.spec.name, run.log.string()),
-                      run.log.string());
-  return r;
-}
-
-}  // namespace
-
-SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engines, const RunSettings& settings) {
-  SuiteResult result;
-  result.engines = engines;
-  std::vector<Job> jobs;
-  for (const auto& test : suite.tests) {
-    if (!settings.only_tests.empty() &&
-        std::find(settings.only_tests.begin(), settings.only_tests.end(), test.number) == settings.only_tests.end())
-      continue;
-    auto more = expand_jobs(test);
-    jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
-  }
-  for (const auto& engine_name : engines) {
-    const auto engine = make_engine(engine_name);
-    const auto availability = engine->probe();
-    if (!availability.found || !availability.runnable)
-      throw EngineError(fmt::format("Engine '{}' cannot run the verification suite: {}", engine_name,
-                                    availability.reason.empty() ? "its adapter is not runnable in this build." : availability.reason));
-    // Every job refused before the first runs, not midway.
-    for (const auto& job : jobs) check_supported(engine->capabilities(), job.spec);
-    // One run at a time: the HDF5 library of Debian is not thread-safe, and
-    // the adapters convert engine output to HDF5 in process.
-    for (const auto& job : jobs) {
-      result.jobs.push_back(run_job(engine_name, job, settings));
-      if (settings.progress) {
-        const auto& r = result.jobs.back();
-        settings.progress(fmt::format("{:<9} test {} {:<24} e_n {:.4f}  {:.1f} s", engine_name, r.test, r.job,
-                                      r.measured.restitution, r.wall_seconds));
-      }
-    }
-  }
-  result.checks = judge(suite, result);
-  return result;
 }
 
 namespace {
@@ -123,7 +58,7 @@ bool applies(const Criterion& c, const ImpactTheory& t) {
 
 std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results) {
   // *_vs_reference criteria compare with the engine that declares itself the baseline.
-  const std::string baseline = reference_engine_name();
+  const std::string& baseline = results.baseline;
   std::vector<CheckRow> rows;
   for (const auto& j : results.jobs)
     for (const auto& c : suite.criteria) {

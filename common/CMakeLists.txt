@@ -43,6 +43,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_trajectory.cpp
       tests/test_trajectory_sampling.cpp
       tests/test_subprocess.cpp
+      tests/test_schema_defaults.cpp
     LIBS dembench::common ${HDF5_C_LIBRARIES})
   target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   # The run plan and the capability check (issue #15): no engine needed.

@@ -282,6 +282,13 @@ def rigidity(series, path):
     for a in fig.axes:
         if a.get_xscale() == "log":
             a.xaxis.set_minor_formatter(NullFormatter())
+    # I often spans less than a decade, with no major tick inside: label the
+    # minor ticks of the I axes then, in plain numbers.
+    for a in (az, aphi, amu):
+        lo, hi = a.get_xlim()
+        if lo > 0 and hi / lo < 10:
+            a.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: f"{v:.2g}"))
+            a.tick_params(axis="x", which="minor", labelsize=7)
     # z spans about one decade: label its minor ticks too, in plain numbers.
     plain = FuncFormatter(lambda v, _: f"{v:.2g}")
     az.yaxis.set_major_formatter(plain)

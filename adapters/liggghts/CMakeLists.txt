@@ -6,6 +6,7 @@ add_library(dembench_adapter_liggghts
   liggghts_deck_output.cpp
   liggghts_deck_stages.cpp
   liggghts_output.cpp
+  liggghts_progress.cpp
 )
 add_library(dembench::adapter_liggghts ALIAS dembench_adapter_liggghts)
 target_include_directories(dembench_adapter_liggghts PUBLIC
@@ -17,7 +18,7 @@ if(DEMBENCH_BUILD_TESTS)
   # The converter test reaches the adapter's internal headers; the engine
   # tests go through the registry like any user of the suite.
   dembench_add_test(liggghts_converter_tests engine
-    SOURCES tests/test_liggghts_converter.cpp
+    SOURCES tests/test_liggghts_converter.cpp tests/test_liggghts_progress.cpp
     LIBS dembench::adapter_liggghts)
   target_include_directories(liggghts_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dembench_add_test(liggghts_failure_tests engine

@@ -58,7 +58,9 @@ std::string wall_output(const Deck& deck) {
 }
 
 std::string thermo(long long every) {
-  return fmt::format("thermo_style custom step atoms ke\nthermo_modify lost error norm no\nthermo {}\n", every);
+  // flush yes: the log is the adapter's progress source while the run lasts.
+  return fmt::format("thermo_style custom step atoms ke\nthermo_modify lost error norm no flush yes\nthermo {}\n",
+                     every);
 }
 
 }  // namespace dembench::liggghts::deck

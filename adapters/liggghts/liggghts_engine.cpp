@@ -1,7 +1,10 @@
 // LIGGGHTS 3.8 behind the Engine interface: write the run plan as a deck (liggghts_input),
 // run /usr/bin/liggghts (under mpirun for ranks > 1) in its own folder, check
 // its log, convert its dumps (liggghts_output).
+#include <chrono>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <thread>
 
 #include <fmt/format.h>
@@ -13,6 +16,7 @@
 #include "dembench/subprocess.hpp"
 #include "liggghts_input.hpp"
 #include "liggghts_output.hpp"
+#include "liggghts_progress.hpp"
 
 namespace dembench {
 namespace {
@@ -116,6 +120,32 @@ Capabilities liggghts_capabilities() {
   return caps;
 }
 
+// Relays the run's progress from its log: LIGGGHTS counts steps from 0 in
+// the pre-shear and again in the production (its output_offset steps later).
+std::function<void()> log_progress_relay(const liggghts::Deck& deck, const std::filesystem::path& log,
+                                         const RunOptions& o) {
+  if (!o.progress) return {};
+  const double end = static_cast<double>(deck.max_steps) * deck.dt;
+  // Before the production marker: the pre-shear, or a run with no stages (a collision).
+  const char* first = deck.output_offset > 0 ? "pre-shear" : "run";
+  o.progress({first, 0.0, end, 0.0});
+  struct Seen {
+    bool production = false;
+    long long steps = 0;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  };
+  auto seen = std::make_shared<Seen>();
+  return [&deck, log, &o, end, first, seen] {
+    const auto p = liggghts::read_log_progress(log, seen->production);
+    if (!p) return;
+    seen->production = p->production;
+    seen->steps = p->step + (p->production ? deck.output_offset : 0);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - seen->start).count();
+    o.progress({p->production ? "production" : first, static_cast<double>(seen->steps) * deck.dt, end,
+                elapsed > 0.0 ? static_cast<double>(seen->steps) / elapsed : 0.0});
+  };
+}
+
 class LiggghtsEngine final : public Engine {
  public:
   [[nodiscard]] std::string name() const override { return kEngineName; }
@@ -143,8 +173,7 @@ class LiggghtsEngine final : public Engine {
 
     const ProcessSpec spec = process_spec(a, deck, dir, screen, options);
 
-    if (options.progress) options.progress({"liggghts", 0.0, static_cast<double>(deck.max_steps) * deck.dt, 0.0});
-    const ProcessResult pr = run_process(spec);
+    const ProcessResult pr = run_process_polling(spec, log_progress_relay(deck, log, options));
     check_process(pr, options, dir, log, screen);
     const auto summary = liggghts::parse_log(log);
     check_log(summary, dir, log, screen);

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <future>
 #include <sstream>
 #include <system_error>
 #include <unistd.h>
@@ -59,11 +58,10 @@ void remove_stale(const yade::RunFiles& f) {
 ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& files,
                                 const RunOptions& o, double sim_time_end) {
   if (!o.progress) return run_process(spec);
-  auto job = std::async(std::launch::async, [&spec] { return run_process(spec); });
   const auto start = std::chrono::steady_clock::now();
-  while (job.wait_for(std::chrono::seconds(1)) != std::future_status::ready) {
+  return run_process_polling(spec, [&] {
     std::error_code ec;
-    if (!std::filesystem::exists(files.progress, ec)) continue;
+    if (!std::filesystem::exists(files.progress, ec)) return;
     try {
       const auto j = nlohmann::json::parse(read_text(files.progress));
       Progress p;
@@ -77,8 +75,7 @@ ProcessResult run_with_progress(const ProcessSpec& spec, const yade::RunFiles& f
     } catch (const nlohmann::json::exception&) {
       // A progress file caught mid-rename is skipped; the next poll reads it.
     }
-  }
-  return job.get();
+  });
 }
 
 [[noreturn]] void fail_run(const ProcessResult& r, const yade::RunFiles& files, const RunOptions& o) {

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
+#include <future>
 #include <system_error>
 
 #include "dembench/error.hpp"
@@ -57,6 +59,13 @@ std::string log_tails(const std::vector<std::filesystem::path>& logs, int lines)
     }
   }
   return out;
+}
+
+ProcessResult run_process_polling(const ProcessSpec& spec, const std::function<void()>& poll) {
+  if (!poll) return run_process(spec);
+  auto job = std::async(std::launch::async, [&spec] { return run_process(spec); });
+  while (job.wait_for(std::chrono::seconds(1)) != std::future_status::ready) poll();
+  return job.get();
 }
 
 }  // namespace dembench

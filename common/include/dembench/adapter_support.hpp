@@ -1,11 +1,14 @@
 #pragma once
 // Small pieces every adapter needs, written once: the trajectory header of a
-// run, an atomic text write, and the tail of an engine's logs for an error.
+// run, an atomic text write, the tail of an engine's logs for an error, and a
+// process run that reports progress while it lasts.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "dembench/case.hpp"
+#include "dembench/subprocess.hpp"
 #include "dembench/trajectory.hpp"
 
 namespace dembench {
@@ -27,5 +30,10 @@ void write_text_file_atomically(const std::filesystem::path& file, const std::st
 // every other existing, non-empty log under a "--- NAME ---" line; empty when
 // none exists.
 std::string log_tails(const std::vector<std::filesystem::path>& logs, int lines = kLogTailLines);
+
+// run_process(spec), calling `poll` about once a second while the process
+// runs (an engine's progress read from the files it writes); `poll` must not
+// throw. With an empty `poll` this is run_process.
+ProcessResult run_process_polling(const ProcessSpec& spec, const std::function<void()>& poll);
 
 }  // namespace dembench

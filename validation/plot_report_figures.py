@@ -2,13 +2,12 @@
 5b from every engine's runs and fits, and the rigidity figure (z, φ and
 μ_eff against I coloured by κ; I_c, β and φ(I_c) against κ).
 """
-import math
 
 # plot_report_style first: importing it selects matplotlib's Agg backend.
 from plot_report_style import (COLOURS, all_values, empty_note, excluded_points, finish,
                                finite, geomspace, log_if_wide, phi_inset, points,
                                verdict_notes, verdict_of, vs, vs_eq7, vs_err, vs_trad,
-                               z_model)
+                               z_model, mu_model, label_inset)
 import matplotlib.pyplot as plt
 from matplotlib.ticker import FuncFormatter, NullFormatter
 
@@ -66,11 +65,7 @@ def fig3(engines, path):
     ax.set_xlabel("(ρ̄ − 1) / sqrt(ρ̄)")
     ax.set_ylabel("v̄_s at fixed I")
     ax.set_title("Fig. 3: density scaling at fixed inertia number")
-    ins.set_xscale("log")
-    ins.set_yscale("log")
-    ins.set_xlabel("ρ̄ − 1", fontsize=6)
-    ins.set_ylabel("v̄_s", fontsize=6)
-    ins.tick_params(labelsize=5)
+    label_inset(ins, "ρ̄ − 1", "v̄_s", log=True)
     empty_note(ax, n)
     finish(fig, ax, path)
 
@@ -97,9 +92,7 @@ def fig5a(engines, path):
         m = e["mu_fit"]
         if m["ok"] and i_all:
             xs = geomspace(min(i_all), max(i_all))
-            us = [math.log(x) - math.log(m["i_sat"]) for x in xs]
-            ax.plot(xs, [m["level"] + (m["slope_lo"] if u < 0 else m["slope_hi"]) * u for u in us],
-                    color=c, linewidth=0.8)
+            ax.plot(xs, [mu_model(m, x) for x in xs], color=c, linewidth=0.8)
             ax.axvline(m["i_sat"], color=c, linewidth=0.5, linestyle=":")
         t = e["transition"]
         if t["ok"] and i_all:
@@ -114,11 +107,7 @@ def fig5a(engines, path):
     ax.set_ylabel("μ_eff = τ / P")
     ax.set_title("Fig. 5a: effective friction (inset: coordination number)")
     log_if_wide(ax, i_all)
-    ins.set_xscale("log")
-    ins.set_yscale("log")
-    ins.set_xlabel("I", fontsize=6)
-    ins.set_ylabel("z", fontsize=6)
-    ins.tick_params(labelsize=5)
+    label_inset(ins, "I", "z", log=True)
     empty_note(ax, n)
     finish(fig, ax, path)
 
@@ -221,9 +210,7 @@ def rigidity_fits(g, c, xs, az, aphi, amu):
                       markeredgecolor="k", markeredgewidth=0.5, linestyle="none")
     mf = g["mu_fit"]
     if mf["ok"]:
-        us = [math.log(x) - math.log(mf["i_sat"]) for x in xs]
-        amu.plot(xs, [mf["level"] + (mf["slope_lo"] if u < 0 else mf["slope_hi"]) * u
-                      for u in us], color=c, linewidth=0.9)
+        amu.plot(xs, [mu_model(mf, x) for x in xs], color=c, linewidth=0.9)
 
 
 def rigidity_against_kappa(series, colour, aic, abeta, aphic):

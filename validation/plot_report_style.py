@@ -139,10 +139,18 @@ def phi_inset(ax, engines, loc=(0.62, 0.12, 0.34, 0.3)):
     for k, e in enumerate(engines):
         points(ins, e, COLOURS[k % len(COLOURS)], "I", lambda r: r.get("phi"), label=False)
     ins.axhline(0.52, color="0.5", linewidth=0.6, linestyle=":")
-    ins.set_xlabel("I", fontsize=6)
-    ins.set_ylabel("φ", fontsize=6)
-    ins.tick_params(labelsize=5)
+    label_inset(ins, "I", "φ")
     log_if_wide(ins, all_values(engines, "I"))
+
+
+def label_inset(ins, xlabel, ylabel, log=False):
+    """An inset's small labels, on log axes when `log`."""
+    if log:
+        ins.set_xscale("log")
+        ins.set_yscale("log")
+    ins.set_xlabel(xlabel, fontsize=6)
+    ins.set_ylabel(ylabel, fontsize=6)
+    ins.tick_params(labelsize=5)
 
 
 def geomspace(lo, hi, n=60):
@@ -151,3 +159,9 @@ def geomspace(lo, hi, n=60):
 
 def z_model(t, i):
     return t["z_c"] * (i / t["i_c"]) ** (-(t["a_lo"] if i < t["i_c"] else t["a_hi"]))
+
+
+def mu_model(m, i):
+    """The two-segment line mu_eff(ln I) of the mu_saturation check, broken at i_sat."""
+    u = math.log(i) - math.log(m["i_sat"])
+    return m["level"] + (m["slope_lo"] if u < 0 else m["slope_hi"]) * u

@@ -26,15 +26,20 @@ std::string schema_text() {
   return s.str();
 }
 
-constexpr const char* kMinimalShear = R"(
-[case]
-name = "defaults"
-kind = "shear"
+// Only the required keys; the glass is every case's first material.
+const std::string kGlass = R"(
 [materials.glass]
 density = 2500.0
 youngs_modulus = 6e10
 poisson_ratio = 0.2
 friction = 0.5
+)";
+
+const std::string kMinimalShear = R"(
+[case]
+name = "defaults"
+kind = "shear"
+)" + kGlass + R"(
 [materials.steel]
 density = 7800.0
 youngs_modulus = 2e11
@@ -48,15 +53,11 @@ top_velocity = 1.0
 pressure = 78.0
 )";
 
-constexpr const char* kMinimalCollision = R"(
+const std::string kMinimalCollision = R"(
 [case]
 name = "defaults"
 kind = "collision"
-[materials.glass]
-density = 2500.0
-youngs_modulus = 6e10
-poisson_ratio = 0.2
-friction = 0.5
+)" + kGlass + R"(
 [collision]
 geometry = "sphere_sphere"
 [collision.a]

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "case_reader.hpp"
@@ -68,7 +69,9 @@ void read_shear_particles(detail::ParseContext& ctx, Section& root, double d, Sh
   p.bed_material = s.string("bed", true).value_or("");
   p.intruder_material = s.string("intruder", true).value_or("");
   p.wall_material = s.string("wall", false).value_or(p.bed_material);
-  p.intruder_count = static_cast<int>(s.integer("intruder_count", false, detail::non_negative()).value_or(8));
+  // Read as a 64-bit integer, stored as an int: a count that does not fit is refused, not truncated.
+  p.intruder_count = static_cast<int>(
+      s.integer("intruder_count", false, detail::in_closed(0, std::numeric_limits<int>::max())).value_or(8));
   p.intruder_top_clearance = d * s.number_or("intruder_top_clearance_d", 2.0, detail::non_negative());
   p.intruder_region_fraction = s.number_or("intruder_region_fraction", 1.0 / 3.0, detail::in_open_closed(0.0, 1.0));
   s.finish();

@@ -7,6 +7,7 @@ namespace dembench::detail {
 using toml_reader::at_least;
 using toml_reader::closest;
 using toml_reader::in_open;
+using toml_reader::in_closed;
 using toml_reader::in_open_closed;
 using toml_reader::non_negative;
 using toml_reader::ParseContext;

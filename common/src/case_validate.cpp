@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace dembench::detail {
 
 namespace {
@@ -16,6 +18,26 @@ void check_material(const Case& c, ParseContext& ctx, const std::string& key, co
   ctx.add(ctx.line_of(key), key,
           s.empty() ? fmt::format("names material '{}', which no [materials.*] table defines.", name)
                     : fmt::format("names material '{}', which no [materials.*] table defines; did you mean '{}'?", name, s));
+}
+
+// Valid inputs can still derive an absurd run (E = 1e-300, dt = 1e-300): it
+// is refused here, naming the key that sets dt, rather than overflowing a
+// step counter later. 1e12 steps is more than a day even for one particle.
+constexpr double kMaxSteps = 1e12;
+
+void check_run_length(ParseContext& ctx, const std::string& dt_key, double dt, double duration) {
+  const int line = ctx.line_of(dt_key);
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    ctx.add(line, dt_key,
+            fmt::format("the time step derived from the case is {} s; it must be positive and finite (check the "
+                        "moduli, densities, radii and dt).", dt));
+    return;
+  }
+  const double steps = duration / dt;
+  if (!(steps <= kMaxSteps))
+    ctx.add(line, dt_key,
+            fmt::format("the run would take {:.3g} steps of {:.3g} s, more than the {:.0e} the suite accepts.", steps,
+                        dt, kMaxSteps));
 }
 
 void validate_shear(const Case& c, ParseContext& ctx) {
@@ -54,6 +76,8 @@ void validate_shear(const Case& c, ParseContext& ctx) {
     ctx.add(ctx.line_of("time.dt"), "time.dt",
             fmt::format("dt = {:.4g} s is above the stability bound 0.2 x Rayleigh time = {:.4g} s.",
                         sc.time.dt, dq.dt_stability_bound));
+  check_run_length(ctx, sc.time.dt > 0 ? "time.dt" : "time.dt_fraction", dq.dt,
+                   sc.protocol.compaction_max_time + dq.preshear_time + dq.production_time_max);
   if (sc.protocol.preshear_strain >= sc.protocol.max_strain)
     ctx.add(ctx.line_of("protocol.preshear_strain"), "protocol.preshear_strain",
             "the pre-shear strain must be smaller than max_strain, or there is no production window.");
@@ -79,6 +103,7 @@ void validate_collision(const Case& c, ParseContext& ctx) {
     ctx.add(ctx.line_of("collision.dt"), "collision.dt",
             fmt::format("dt = {:.4g} s is above the stability bound 0.2 x Rayleigh time = {:.4g} s.",
                         col.dt, dq.dt_stability_bound));
+  check_run_length(ctx, col.dt > 0 ? "collision.dt" : "collision.dt_fraction", dq.dt, dq.collision_duration);
 }
 
 }  // namespace

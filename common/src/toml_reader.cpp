@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <type_traits>
@@ -18,6 +19,9 @@ Rule in_open_closed(double lo, double hi) {
 Rule in_open(double lo, double hi) {
   return {[lo, hi](double v) { return v > lo && v < hi; },
           fmt::format("must lie in ({}, {})", lo, hi)};
+}
+Rule in_closed(double lo, double hi) {
+  return {[lo, hi](double v) { return v >= lo && v <= hi; }, fmt::format("must lie in [{}, {}]", lo, hi)};
 }
 Rule at_least(double lo) {
   return {[lo](double v) { return v >= lo; }, fmt::format("must be at least {}", lo)};
@@ -102,6 +106,11 @@ std::optional<double> Section::number(const std::string& key, bool required,
     wrong_type(key, *n, "a number");
     return std::nullopt;
   }
+  // TOML has inf and nan literals; no quantity of the suite may be either.
+  if (!std::isfinite(v)) {
+    ctx_.add(line_of(*n), full(key), fmt::format("{} must be a finite number, but it is {}.", key, v));
+    return std::nullopt;
+  }
   if (rule && !rule->ok(v)) {
     ctx_.add(line_of(*n), full(key), fmt::format("{} {}, but it is {}.", key, rule->requirement, v));
     return std::nullopt;
@@ -181,6 +190,10 @@ std::optional<std::array<double, 3>> Section::vector3(const std::string& key, bo
       ctx_.add(line_of(e), full(key), "expected an array of three numbers [x, y, z].");
       return std::nullopt;
     }
+    if (!std::isfinite(v[i])) {
+      ctx_.add(line_of(e), full(key), fmt::format("{} must hold finite numbers, but it holds {}.", key, v[i]));
+      return std::nullopt;
+    }
   }
   return v;
 }
@@ -190,7 +203,7 @@ namespace {
 template <typename T>
 std::optional<T> element(const toml::node& e) {
   if constexpr (std::is_same_v<T, double>) {
-    if (auto f = e.value_exact<double>()) return *f;
+    if (auto f = e.value_exact<double>()) return std::isfinite(*f) ? std::optional<double>(*f) : std::nullopt;
     if (auto i = e.value_exact<int64_t>()) return static_cast<double>(*i);
     return std::nullopt;
   } else if constexpr (std::is_same_v<T, long long>) {

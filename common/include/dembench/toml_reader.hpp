@@ -42,6 +42,7 @@ Rule positive();
 Rule non_negative();
 Rule in_open_closed(double lo, double hi);   // (lo, hi]
 Rule in_open(double lo, double hi);          // (lo, hi)
+Rule in_closed(double lo, double hi);        // [lo, hi]
 Rule at_least(double lo);
 
 class Section {
@@ -49,6 +50,7 @@ class Section {
   // `table` may be null (section absent): every read then yields its default.
   Section(ParseContext& ctx, const toml::table* table, std::string prefix, int line);
 
+  // A number must be finite (TOML's inf and nan are refused) and meet `rule`.
   std::optional<double> number(const std::string& key, bool required,
                                std::optional<Rule> rule = std::nullopt);
   double number_or(const std::string& key, double fallback, std::optional<Rule> rule = std::nullopt);

@@ -33,4 +33,8 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/engine_cell.cpp tests/conformance.cpp tests/test_engine_collision.cpp
     LIBS dembench::adapters
     TIMEOUT 600)
+  dembench_add_test(engine_timeout_tests engine
+    SOURCES tests/engine_cell.cpp tests/test_engine_timeout.cpp
+    LIBS dembench::adapters
+    TIMEOUT 300)
 endif()

@@ -1,6 +1,7 @@
 # The commands are a library so their logic (campaign runner, bench) can be
 # unit-tested; the executable is main() alone.
 add_library(dembench_cli STATIC
+  cli_checks.cpp
   cmd_engines.cpp
   cmd_check_case.cpp
   cmd_prepare.cpp
@@ -18,6 +19,7 @@ add_library(dembench_cli STATIC
   bench_runner.cpp
   engine_list.cpp
   verify_runner.cpp
+  wait_policy.cpp
 )
 target_include_directories(dembench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dembench_cli PUBLIC dembench::adapters dembench::validation dembench::verification
@@ -63,8 +65,18 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/test_verify_engines.cpp
     LIBS dembench_cli
     TIMEOUT 400)
+  # The command line's refusals, each a reproduction of an issue #17 defect.
+  dembench_add_test(cli_hostile_tests unit
+    SOURCES tests/test_cli_hostile.cpp
+    LIBS dembench_cli)
+  target_compile_definitions(cli_hostile_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
+  add_dependencies(cli_hostile_tests dembench)
   dembench_add_test(bench_tests unit
     SOURCES tests/test_bench.cpp
+    LIBS dembench_cli)
+  # --emit slurm's quoting, checked by running the scripts with bash (issue #17).
+  dembench_add_test(slurm_quoting_tests unit
+    SOURCES tests/test_slurm_quoting.cpp
     LIBS dembench_cli)
   add_test(NAME cli.bench_tiny_every_engine
     COMMAND dembench bench --engines reference,liggghts,yade --sizes 1000 --steps 200 --repeats 1

@@ -240,7 +240,8 @@ std::string format_bench_table(const BenchResult& r) {
   return out;
 }
 
-std::vector<std::string> check_against_baseline(const BenchResult& r, const nlohmann::json& b) {
+namespace {
+std::vector<std::string> baseline_failures(const BenchResult& r, const nlohmann::json& b) {
   std::vector<std::string> failures;
   // max_exponent: one bound for every engine, or {engine: bound} (others unbounded).
   const auto& limits = b.contains("max_exponent") ? b["max_exponent"] : nlohmann::json(1.2);
@@ -272,6 +273,17 @@ std::vector<std::string> check_against_baseline(const BenchResult& r, const nloh
     }
   }
   return failures;
+}
+}  // namespace
+
+std::vector<std::string> check_against_baseline(const BenchResult& r, const nlohmann::json& b,
+                                                const std::string& label) {
+  if (!b.is_object()) throw SchemaError(fmt::format("{}: a bench baseline is a JSON object.", label));
+  try {
+    return baseline_failures(r, b);
+  } catch (const nlohmann::json::exception& e) {
+    throw SchemaError(fmt::format("{}: not a valid bench baseline ({}); see bench/README.md.", label, e.what()));
+  }
 }
 
 }  // namespace dembench::cli

@@ -59,6 +59,9 @@ BenchResult bench_from_json(const nlohmann::json& j, const std::string& label);
 std::string format_bench_table(const BenchResult& r);
 
 // The CI scaling check: returns the failures (empty: passed).
-std::vector<std::string> check_against_baseline(const BenchResult& r, const nlohmann::json& baseline);
+// `label` names the baseline in errors: a value of the wrong type is a
+// SchemaError naming the file, not a JSON library message.
+std::vector<std::string> check_against_baseline(const BenchResult& r, const nlohmann::json& baseline,
+                                                const std::string& label);
 
 }  // namespace dembench::cli

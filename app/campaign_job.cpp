@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/subprocess.hpp"
 #include "dembench/validation/observables.hpp"
 #include "job_log.hpp"
@@ -54,7 +55,7 @@ std::string attempt(const JobRun& job, const fs::path& case_file) {
 // Nothing of an earlier attempt is reused.
 void clear_attempt(const JobPaths& p) {
   for (const auto& f : {p.trajectory, p.observables, p.status}) fs::remove(f);
-  fs::remove(fs::path(p.trajectory.string() + ".partial"));
+  for (const auto& f : partial_files_of(p.trajectory)) fs::remove(f);
   fs::remove_all(p.work);
   fs::create_directories(p.dir);
 }
@@ -116,7 +117,7 @@ JobStatus run_job(const JobRun& job) {
     fs::rename(p.observables, p.dir / fmt::format("obs_attempt_{}.json", s.extensions + 1));
     const std::string text = lengthened_case_text(c.source_text, c.shear.protocol, by);
     case_file = p.dir / fmt::format("case_extended_{}.toml", s.extensions + 1);
-    validation::write_text_atomically(case_file, text);
+    write_text_file_atomically(case_file, text);
     c = parse_case(text, case_file.string());
     ++s.extensions;
     append_to_log(p.log, fmt::format("\ndembench campaign: the run was still settling ({}); running "

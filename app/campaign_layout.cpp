@@ -1,5 +1,6 @@
 #include "campaign_layout.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
 #include "dembench/validation/observables.hpp"
 
@@ -51,9 +53,18 @@ std::string state_key(const std::string& state_case) {
 
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot be read.", file.string()));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+nlohmann::json read_json_file(const fs::path& file) {
+  try {
+    return nlohmann::json::parse(read_file(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw SchemaError(fmt::format("{}: not valid JSON ({}).", file.string(), e.what()));
+  }
 }
 
 void write_status(const JobPaths& p, const JobStatus& s) {
@@ -64,7 +75,7 @@ void write_status(const JobPaths& p, const JobStatus& s) {
                    {"wall_seconds", s.wall_seconds},
                    {"extensions", s.extensions},
                    {"preshear_strain", s.preshear_strain}};
-  validation::write_text_atomically(p.status, j.dump(2) + "\n");
+  write_text_file_atomically(p.status, j.dump(2) + "\n");
 }
 
 bool is_complete(const JobPaths& p, const std::string& case_sha256) {

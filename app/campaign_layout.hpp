@@ -2,6 +2,7 @@
 // Paths and the small state files of a campaign folder (campaign_runner.hpp),
 // kept in one place so the runner, the Slurm emitter and resumption agree.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "dembench/campaign.hpp"
@@ -30,7 +31,10 @@ struct CampaignLayout {
 std::string state_case_text(const CampaignJob& job);
 std::string state_key(const std::string& state_case);
 
+// The whole file; throws Error naming it when it cannot be read.
 std::string read_file(const std::filesystem::path& file);
+// The file parsed as JSON; throws SchemaError naming it when it is not JSON.
+nlohmann::json read_json_file(const std::filesystem::path& file);
 
 // status.json of a (job, engine): written last, so its presence with the
 // job's hash means the trajectory and observables are complete.

@@ -27,6 +27,7 @@
 #include "dembench/campaign.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/subprocess.hpp"
 #include "dembench/validation/report.hpp"
 
@@ -197,7 +198,7 @@ std::map<std::string, std::string> write_job_cases(const Campaign& camp, const C
   for (const auto& job : camp.jobs) {
     const fs::path case_file = layout.job_case(job.name);
     if (!fs::exists(case_file) || read_file(case_file) != job.spec.source_text)
-      validation::write_text_atomically(case_file, job.spec.source_text);
+      write_text_file_atomically(case_file, job.spec.source_text);
     const std::string text = state_case_text(job);
     const std::string key = state_key(text);
     states[key] = text;
@@ -214,7 +215,7 @@ std::map<std::string, std::string> prepare_states(const std::map<std::string, st
   for (const auto& [key, text] : states) {
     const fs::path dir = layout.state_dir(key);
     if (fs::exists(dir / "state.h5")) continue;
-    validation::write_text_atomically(dir / "case.toml", text);
+    write_text_file_atomically(dir / "case.toml", text);
     Task t;
     t.label = "state " + key;
     t.log = dir / "prepare.log";
@@ -296,9 +297,9 @@ void write_summary(const Campaign& camp, const CampaignOptions& o, CampaignSumma
     j.push_back({{"job", r.job}, {"engine", r.engine}, {"status", r.status}, {"reason", r.reason},
                  {"wall_seconds", r.wall_seconds}, {"extensions", r.extensions}});
   }
-  validation::write_text_atomically(o.out / "summary.json",
+  write_text_file_atomically(o.out / "summary.json",
                         nlohmann::json{{"campaign", camp.name}, {"jobs", j}}.dump(2) + "\n");
-  validation::write_text_atomically(o.out / "summary.md", summary_markdown(camp, s.records, o.engines));
+  write_text_file_atomically(o.out / "summary.md", summary_markdown(camp, s.records, o.engines));
 }
 
 }  // namespace
@@ -312,7 +313,7 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
     for (const auto& name : job.engines) (void)make_engine(name);
   FolderLock folder_lock(o.out);
   const CampaignLayout layout{o.out};
-  validation::write_text_atomically(o.out / "campaign.toml", read_file(o.file));
+  write_text_file_atomically(o.out / "campaign.toml", read_file(o.file));
 
   std::map<std::string, std::string> states;
   const auto job_state = write_job_cases(camp, layout, states);

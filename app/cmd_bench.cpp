@@ -9,9 +9,11 @@
 #include "bench_runner.hpp"
 #include "campaign_layout.hpp"
 #include "dembench/validation/observables.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/plotting.hpp"
 
 namespace dembench::cli {
@@ -43,34 +45,37 @@ void register_bench(CLI::App& app) {
       "bench", "Per-step cost of each engine on the same replicated state (design §10): particle-steps/s, "
                "ratios to reference_dem, and the exponent of cost per step against N.");
   cmd->add_option("--engines", a->engines, "Comma-separated engines (default: every installed one)");
-  cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',');
-  cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(CLI::PositiveNumber);
-  cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", a->options.threads, "Threads per engine")->check(CLI::PositiveNumber);
-  cmd->add_option("--ranks", a->options.ranks, "MPI ranks for LIGGGHTS")->check(CLI::PositiveNumber);
+  cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',')->check(integer_in(1, 100'000'000));
+  cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(positive());
+  cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(positive());
+  cmd->add_option("--threads", a->options.threads, "Threads per engine")->check(positive());
+  cmd->add_option("--ranks", a->options.ranks, "MPI ranks for LIGGGHTS")->check(positive());
   a->options.case_file = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml";
   cmd->add_option("--state", a->options.state_file,
                   "The tile case's prepared state (dembench prepare CASE -o STATE.h5); default: prepare it")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("--case", a->options.case_file, "Tile case (its state is replicated in x and z)")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("-o,--output", a->output, "Results JSON (schema in bench/README.md)");
   cmd->add_option("--plot", a->plot, "PNG plot of cost per step against N (default: OUTPUT with .png)");
   cmd->add_option("--from", a->from, "Re-use a results JSON instead of measuring (for --check)")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("--check", a->check, "Baseline JSON: fail when the scaling or the reference/LIGGGHTS "
-                                       "ratio misses it")->check(CLI::ExistingFile);
+                                       "ratio misses it")->check(existing_file());
   cmd->callback([a] {
     BenchResult r;
     if (!a->from.empty()) {
-      r = bench_from_json(nlohmann::json::parse(read_file(a->from)), a->from);
+      r = bench_from_json(read_json_file(a->from), a->from);
     } else {
+      const std::vector<std::filesystem::path> inputs{a->options.state_file, a->options.case_file, a->check};
+      check_output_path(a->output, inputs, "bench -o");
+      if (!a->plot.empty()) check_output_path(a->plot, inputs, "bench --plot");
       auto o = a->options;
       o.engines = a->engines.empty() ? installed_engines("bench") : split_engine_list(a->engines);
       o.work_dir = std::filesystem::path(a->output).parent_path() / "bench.work";
       if (o.work_dir.is_relative()) o.work_dir = std::filesystem::absolute(o.work_dir);
       r = run_bench(o);
-      validation::write_text_atomically(a->output, to_json(r).dump(2) + "\n");
+      write_text_file_atomically(a->output, to_json(r).dump(2) + "\n");
       const std::filesystem::path png = a->plot.empty() ? std::filesystem::path(a->output).replace_extension(".png")
                                                          : std::filesystem::path(a->plot);
       plot(a->output, png);
@@ -79,7 +84,7 @@ void register_bench(CLI::App& app) {
     fmt::print("{}", format_bench_table(r));
     fmt::print("(two cores, the second contended: thread and rank speed-ups here are noisy)\n");
     if (!a->check.empty()) {
-      const auto failures = check_against_baseline(r, nlohmann::json::parse(read_file(a->check)));
+      const auto failures = check_against_baseline(r, read_json_file(a->check), a->check);
       for (const auto& f : failures) fmt::print("bench check FAILED: {}\n", f);
       if (!failures.empty()) set_exit_code(kExitClaimsFailed);
       else fmt::print("bench check passed against {}\n", a->check);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "campaign_runner.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/error.hpp"
@@ -28,13 +29,13 @@ void register_campaign(CLI::App& app) {
       "Run a campaign's jobs on several engines (resumable; each job in its own folder and "
       "process), then extract, check and report. Exit 0: all jobs done and claims reproduced; "
       "3: claims not reproduced; 4: some jobs failed (listed); 1: the suite failed.");
-  cmd->add_option("campaign", a->file, "Campaign file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("campaign", a->file, "Campaign file (TOML)")->required()->check(existing_file());
   cmd->add_option("--engines", a->engines, "Comma-separated engines, e.g. reference,liggghts,yade")->required();
-  cmd->add_option("-j,--jobs", a->options.parallel_jobs, "Jobs run at once")->check(CLI::PositiveNumber);
-  cmd->add_option("-o,--output", a->out, "Campaign folder")->required();
-  cmd->add_option("--timeout", a->options.timeout_seconds, "Per-job time limit in seconds")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", a->options.threads, "Threads per job")->check(CLI::PositiveNumber);
-  cmd->add_option("--ranks", a->options.ranks, "MPI ranks per LIGGGHTS job")->check(CLI::PositiveNumber);
+  cmd->add_option("-j,--jobs", a->options.parallel_jobs, "Jobs run at once")->check(positive());
+  cmd->add_option("-o,--output", a->out, "Campaign folder")->required()->check(output_folder());
+  cmd->add_option("--timeout", a->options.timeout_seconds, "Per-job time limit in seconds")->check(positive());
+  cmd->add_option("--threads", a->options.threads, "Threads per job")->check(positive());
+  cmd->add_option("--ranks", a->options.ranks, "MPI ranks per LIGGGHTS job")->check(positive());
   cmd->add_flag("--no-run", a->no_run, "Run nothing: summarise and report what the folder holds");
   cmd->add_flag("--no-figures", a->no_figures, "Report without figures (no Python)");
   cmd->add_option("--emit", a->emit, "Write cluster scripts instead of running: 'slurm'")

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "dembench/campaign.hpp"
 #include "dembench/case.hpp"
@@ -48,7 +49,7 @@ void register_check_case(CLI::App& app) {
   auto args = std::make_shared<CheckCaseArgs>();
   auto* cmd = app.add_subcommand(
       "check-case", "Validate case or campaign files; print derived quantities, or every error with file, line and key.");
-  cmd->add_option("files", args->files, "Case or campaign TOML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", args->files, "Case or campaign TOML files")->required()->check(existing_file());
   cmd->add_flag("-q,--quiet", args->quiet, "Print only the verdict per file");
   cmd->callback([args] {
     int bad = 0;

@@ -3,8 +3,10 @@
 
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "dembench/case.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/reference_prepare.hpp"
 #include "dembench/trajectory.hpp"
 #include "progress_line.hpp"
@@ -23,10 +25,11 @@ void register_prepare(CLI::App& app) {
   auto args = std::make_shared<PrepareArgs>();
   auto* cmd = app.add_subcommand(
       "prepare", "Build the shared initial state of a shear case: walls, loose packing, piston compaction.");
-  cmd->add_option("case", args->case_file, "Shear case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("case", args->case_file, "Shear case file (TOML)")->required()->check(existing_file());
   cmd->add_option("-o,--output", args->output, "State file to write (HDF5, one frame)")->required();
-  cmd->add_option("--threads", args->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", args->threads, "OpenMP threads")->check(positive());
   cmd->callback([args] {
+    check_output_path(args->output, {args->case_file}, "prepare -o");
     const Case c = load_case(args->case_file);
     ProgressLine line;
     const State s = prepare_shear_state(c, [&line](const Progress& p) { line(p); }, args->threads);

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "dembench/validation/report.hpp"
 
@@ -26,7 +27,7 @@ void register_report(CLI::App& app) {
       "claims were not reproduced; 1: the suite failed.");
   cmd->add_option("dir", args->dir, "Folder with the runs' observables")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(existing_folder());
   cmd->add_option("-o,--output", args->html, "HTML report (default DIR/report.html)");
   cmd->add_option("--markdown", args->markdown, "Markdown summary (default: the HTML path, .md)");
   cmd->add_option("--criteria", args->criteria,

@@ -5,11 +5,14 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/reference_prepare.hpp"
+#include "dembench/state_match.hpp"
 #include "dembench/trajectory.hpp"
 #include "progress_line.hpp"
 
@@ -28,6 +31,7 @@ struct RunArgs {
 };
 
 void run_command(const RunArgs& a) {
+  check_output_path(a.output, {a.case_file, a.state}, "run -o");
   const Case c = load_case(a.case_file);
   auto engine = make_engine(a.engine);
   const Availability av = engine->probe();
@@ -38,9 +42,7 @@ void run_command(const RunArgs& a) {
     state = make_collision_state(c);
   } else if (!a.state.empty()) {
     state = read_state(a.state);
-    if (!state.header.case_sha256.empty() && state.header.case_sha256 != c.sha256())
-      std::cerr << fmt::format("dembench: note: state {} was prepared from case '{}', a different file "
-                               "from {}.\n", a.state, state.header.case_name, a.case_file);
+    check_state_matches_case(state, a.state, c);
   } else {
     fmt::print(stderr, "No --state given: preparing the shared initial state with reference_dem.\n");
     state = prepare_shear_state(c, [&line](const Progress& p) { line(p); }, a.threads);
@@ -69,15 +71,15 @@ void run_command(const RunArgs& a) {
 void register_run(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run one case on one engine and write the common trajectory.");
-  cmd->add_option("case", args->case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("case", args->case_file, "Case file (TOML)")->required()->check(existing_file());
   cmd->add_option("--engine", args->engine, "Engine name (see 'dembench engines')")->required();
   cmd->add_option("--state", args->state, "Shared initial state (from 'dembench prepare')")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   cmd->add_option("-o,--output", args->output, "Trajectory file to write (HDF5)")->required();
-  cmd->add_option("--threads", args->threads, "Threads")->check(CLI::PositiveNumber);
-  cmd->add_option("--ranks", args->ranks, "MPI ranks (engines that use MPI)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", args->threads, "Threads")->check(positive());
+  cmd->add_option("--ranks", args->ranks, "MPI ranks (engines that use MPI)")->check(positive());
   cmd->add_option("--timeout", args->timeout, "Give up after this many seconds (0: never)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--work-dir", args->work_dir, "Engine work folder (decks, logs); default OUTPUT.work");
   cmd->callback([args] { run_command(*args); });
 }

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "engine_list.hpp"
 #include "dembench/adapter_support.hpp"
@@ -33,10 +34,21 @@ struct VerifyOptions {
   int timeout = 120;
 };
 
+// Asked-for tests that the suite does not have would otherwise give an empty
+// table and "0 of 0 checks pass" with exit 0.
+void check_test_numbers(const std::vector<int>& wanted, const verification::Suite& suite, const fs::path& file) {
+  std::string have;
+  for (const auto& t : suite.tests) have += (have.empty() ? "" : ", ") + std::to_string(t.number);
+  for (const int n : wanted)
+    if (std::none_of(suite.tests.begin(), suite.tests.end(), [n](const auto& t) { return t.number == n; }))
+      throw Error(fmt::format("verify --tests: {} has no test {}; its tests are {}.", file.string(), n, have));
+}
+
 void run_verify(const VerifyOptions& o) {
   const fs::path root = DEMBENCH_SOURCE_DIR;
   const fs::path criteria = o.criteria.empty() ? root / "verification/criteria.toml" : o.criteria;
   const auto suite = verification::load_suite(criteria, root);
+  check_test_numbers(o.tests, suite, criteria);
   auto engines = o.engines.empty() ? installed_engines("verify") : split_engine_list(o.engines);
   if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
   // The reference baseline first, so the *_vs_reference criteria have it.
@@ -75,10 +87,11 @@ void register_verify(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "Chung & Ooi (2011) particle impact tests on each engine (design §9).");
   static VerifyOptions o;
   cmd->add_option("--engines", o.engines, "Comma-separated engines (default: every installed one).");
-  cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/; default build/verification).");
-  cmd->add_option("--criteria", o.criteria, "Criteria file (default: verification/criteria.toml).");
+  cmd->add_option("-o,--output", o.out_dir, "Output folder (verification.json, verification.txt, plots/, runs/; default build/verification).")
+      ->check(output_folder());
+  cmd->add_option("--criteria", o.criteria, "Criteria file (default: verification/criteria.toml).")->check(existing_file());
   cmd->add_option("--tests", o.tests, "Only these test numbers (1-8).")->delimiter(',');
-  cmd->add_option("--timeout", o.timeout, "Seconds allowed per engine run.");
+  cmd->add_option("--timeout", o.timeout, "Seconds allowed per engine run.")->check(positive());
   cmd->add_flag("!--no-plots", o.plots, "Skip the matplotlib plots.");
   cmd->callback([] { run_verify(o); });
 }

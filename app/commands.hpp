@@ -9,6 +9,7 @@ namespace dembench::cli {
 // Exit codes shared by every command.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitSuiteError = 1;     // the suite itself failed (bad input, engine error)
+inline constexpr int kExitUsage = 2;          // the command line is wrong (unknown command or option, bad value)
 inline constexpr int kExitClaimsFailed = 3;   // checks ran; some paper claims not reproduced
 inline constexpr int kExitJobsFailed = 4;     // a campaign finished, some of its jobs failed
 

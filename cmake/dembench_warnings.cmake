@@ -26,10 +26,17 @@ function(dembench_add_test target label)
     set(ARG_TIMEOUT 300)
   endif()
   set(serial FALSE)
+  set(processors 1)
   if(ARG_SERIAL)
     set(serial TRUE)
+    set(processors 2)
   endif()
+  # Passive waiting for every test: OpenMP's busy-polling waiters turn a core
+  # lost to another test into a 30-40x slow-down (issue #17), while sleeping
+  # waiters only lose that core's share. (Open MPI's ranks yield already: the
+  # LIGGGHTS adapter sets OMPI_MCA_mpi_yield_when_idle=1 for every run.)
   gtest_discover_tests(${target}
-    PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial}
+    PROPERTIES LABELS ${label} TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial} PROCESSORS ${processors}
+      ENVIRONMENT OMP_WAIT_POLICY=passive
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -21,6 +21,8 @@ add_library(dembench_common
   src/run_plan.cpp
   src/run_plan_shear.cpp
   src/adapter_support.cpp
+  src/output_file.cpp
+  src/state_match.cpp
   src/plotting.cpp
 )
 add_library(dembench::common ALIAS dembench_common)
@@ -44,8 +46,14 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_trajectory_sampling.cpp
       tests/test_subprocess.cpp
       tests/test_schema_defaults.cpp
+      tests/test_hostile_strings.cpp
+      tests/test_trajectory_hostile.cpp
     LIBS dembench::common ${HDF5_C_LIBRARIES})
   target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  # Result files and state checks (issue #17 items 1, 3, 5, 9).
+  dembench_add_test(output_file_tests unit
+    SOURCES tests/test_output_file.cpp tests/test_state_match.cpp
+    LIBS dembench::common ${HDF5_C_LIBRARIES})
   # The run plan and the capability check (issue #15): no engine needed.
   dembench_add_test(run_plan_tests unit
     SOURCES tests/test_run_plan.cpp

@@ -7,6 +7,9 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   g++ cmake ninja-build pkg-config git
+  # sanitizers and fuzzers (scripts/sanitize.sh, scripts/fuzz.sh): clang++,
+  # libFuzzer and the sanitizer runtimes, LLVM's OpenMP with the Archer tool
+  clang libclang-rt-14-dev libomp-14-dev
   # libraries
   libeigen3-dev libhdf5-dev hdf5-tools libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev

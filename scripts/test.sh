@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build (warnings as errors), run every
-# test (labels unit, engine, physics). Pass ctest options after it, e.g.
+# test (labels unit, engine, physics), then the unit tests under ASan/UBSan,
+# a threaded reference_dem run under TSan and every fuzzer for 60 s
+# (docs/testing.md; DEMBENCH_SANITIZE=0 skips those). Pass ctest options
+# after it, e.g.
 #   scripts/test.sh -L unit
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -9,4 +12,9 @@ start=$(date +%s)
 "$root/scripts/build.sh" ci
 cd "$root"
 ctest --preset ci -j 2 "$@"
+echo "test.sh: main suite done after $(( $(date +%s) - start )) s"
+if [ "${DEMBENCH_SANITIZE:-1}" != 0 ]; then
+  bash "$root/scripts/sanitize.sh"
+  bash "$root/scripts/fuzz.sh"
+fi
 echo "test.sh: wall time $(( $(date +%s) - start )) s"

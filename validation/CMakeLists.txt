@@ -48,6 +48,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_stats.cpp
       tests/test_geometry.cpp
       tests/test_extract.cpp
+      tests/test_extract_hostile.cpp
       tests/test_health.cpp
       tests/test_segregation.cpp
       tests/test_fits.cpp

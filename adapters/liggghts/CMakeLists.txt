@@ -21,6 +21,11 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/test_liggghts_converter.cpp tests/test_liggghts_progress.cpp
     LIBS dembench::adapter_liggghts)
   target_include_directories(liggghts_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Issue #17: the emitters' guard (internal headers) and a real run.
+  dembench_add_test(liggghts_hostile_tests engine
+    SOURCES tests/test_liggghts_deck_hostile.cpp
+    LIBS dembench::adapters)
+  target_include_directories(liggghts_hostile_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   dembench_add_test(liggghts_failure_tests engine
     SOURCES tests/test_liggghts_failures.cpp
     LIBS dembench::adapters)

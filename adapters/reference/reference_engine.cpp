@@ -19,14 +19,22 @@ constexpr const char* kEngineName = "reference";
 
 using Clock = std::chrono::steady_clock;
 
+// The run's timeout (RunOptions::timeout; 0: none), for every loop of a run.
+struct Deadline {
+  Clock::time_point start;
+  std::chrono::seconds limit;
+  void check(const std::string& stage) const {
+    if (limit.count() > 0 && Clock::now() - start > limit)
+      throw EngineError(fmt::format("reference_dem exceeded the run's timeout of {} s during {}.", limit.count(), stage));
+  }
+};
+
 // Progress forwarding plus the run's timeout, checked at each progress call.
 rdem::Hooks base_hooks(const RunOptions& o, Clock::time_point start) {
   rdem::Hooks h;
   h.progress_interval_s = 1.0;
-  h.progress = [progress = o.progress, timeout = o.timeout, start](const rdem::ProgressInfo& p) {
-    if (timeout.count() > 0 && Clock::now() - start > timeout)
-      throw EngineError(fmt::format("reference_dem exceeded the run's timeout of {} s during {}.",
-                                    timeout.count(), p.stage));
+  h.progress = [progress = o.progress, deadline = Deadline{start, o.timeout}](const rdem::ProgressInfo& p) {
+    deadline.check(p.stage);
     if (progress) progress(reference::progress_of(p));
   };
   return h;
@@ -100,7 +108,11 @@ RunResult run_collision_case(const Case& c, const State& state, const RunPlan& p
       writer->append_frame(reference::frame_of(sim), &cl);
     }
     const long long n = plan.production_steps;
+    const Deadline deadline{start, o.timeout};
+    // A clock read costs about what a two-body step does, so not every step.
+    constexpr long long kDeadlineEvery = 1024;
     for (long long k = 1; k <= n; ++k) {
+      if (k % kDeadlineEvery == 0) deadline.check("the collision");
       const bool out_now = frames && k % plan.frame_every == 0;
       const auto t0 = Clock::now();
       sim.step(out_now);

@@ -33,12 +33,15 @@ nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), 
 // takes the smaller friction angle of a pair, as design §4 does.
 nlohmann::json materials(const RunPlan& plan) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& m : plan.materials)
+  for (const auto& m : plan.materials) {
+    // JSON escapes the name; the guard keeps it fit for YADE's `label` too.
+    require_safe_name("A material name (YADE parameters)", m.name);
     out.push_back({{"name", m.name},
                    {"young", m.youngs},
                    {"poisson", m.poisson},
                    {"density", m.density},
                    {"friction", m.friction}});
+  }
   return out;
 }
 

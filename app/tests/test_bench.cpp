@@ -67,17 +67,17 @@ TEST(Bench, JsonRoundTrips) {
 TEST(Bench, CheckPassesOnAMetBaselineAndFailsOnAMissedOne) {
   const auto r = synthetic(1.0, 1.0, 5.0);  // reference 5x LIGGGHTS, linear
   const nlohmann::json met{{"max_exponent", 1.2}, {"reference_over_liggghts", 5.5}, {"tolerance_fraction", 0.2}};
-  EXPECT_TRUE(check_against_baseline(r, met).empty());
+  EXPECT_TRUE(check_against_baseline(r, met, "baseline.json").empty());
   const nlohmann::json ratio_missed{{"max_exponent", 1.2}, {"reference_over_liggghts", 8.0}, {"tolerance_fraction", 0.2}};
-  const auto f1 = check_against_baseline(r, ratio_missed);
+  const auto f1 = check_against_baseline(r, ratio_missed, "baseline.json");
   EXPECT_EQ(f1.size(), 4u);  // every N
   const auto steep = synthetic(1.4, 1.0, 5.0);
-  const auto f2 = check_against_baseline(steep, met);
+  const auto f2 = check_against_baseline(steep, met, "baseline.json");
   ASSERT_FALSE(f2.empty());
   EXPECT_NE(f2[0].find("reference: cost per step grows as N^1.400"), std::string::npos) << f2[0];
   // Per-engine bounds: only the named engines are bounded.
   const nlohmann::json per_engine{{"max_exponent", {{"liggghts", 1.2}}}};
-  EXPECT_TRUE(check_against_baseline(steep, per_engine).empty());
+  EXPECT_TRUE(check_against_baseline(steep, per_engine, "baseline.json").empty());
   const nlohmann::json tight{{"max_exponent", {{"reference", 1.2}}}};
-  EXPECT_EQ(check_against_baseline(steep, tight).size(), 1u);
+  EXPECT_EQ(check_against_baseline(steep, tight, "baseline.json").size(), 1u);
 }

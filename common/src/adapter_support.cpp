@@ -26,25 +26,6 @@ TrajectoryHeader trajectory_header(const Case& c, const std::string& engine, con
   return h;
 }
 
-void write_text_file_atomically(const std::filesystem::path& file, const std::string& text) {
-  const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  std::filesystem::create_directories(dir);
-  const auto tmp = dir / fmt::format(".{}.{}.tmp", file.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("Cannot write {}.", tmp.string()));
-    out << text;
-    out.flush();
-    if (!out) throw Error(fmt::format("Writing {} failed (disk full?).", tmp.string()));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(fmt::format("Cannot rename {} to {}: {}.", tmp.string(), file.string(), ec.message()));
-  }
-}
-
 std::string log_tails(const std::vector<std::filesystem::path>& logs, int lines) {
   std::string out;
   bool first = true;

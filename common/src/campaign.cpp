@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "case_reader.hpp"
+#include "case_validate.hpp"
 
 namespace dembench {
 
@@ -19,9 +20,15 @@ namespace {
 
 int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
-std::string read_text(const std::filesystem::path& p, const std::string& what) {
+// `issue` names where the path came from (the campaign's `base` key), when it did.
+std::string read_text(const std::filesystem::path& p, const std::string& what, const CaseIssue& issue = {}) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw CaseError({{p.string(), 0, "", fmt::format("the {} could not be opened (does it exist?).", what)}});
+  if (!in || !std::filesystem::is_regular_file(p)) {
+    const std::string message = fmt::format("the {} ('{}') could not be opened (does it exist?).", what,
+                                            printable(p.string()));
+    if (!issue.key.empty()) throw CaseError({{issue.file, issue.line, issue.key, message}});
+    throw CaseError({{p.string(), 0, "", message}});
+  }
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -115,6 +122,7 @@ std::vector<std::string> engine_list(detail::ParseContext& ctx, const toml::tabl
       ctx.add(line_of(e), key, "every entry must be an engine name in quotes.");
       continue;
     }
+    detail::check_name(ctx, line_of(e), key, *v);
     out.push_back(*v);
   }
   return out;
@@ -136,11 +144,18 @@ const toml::array* read_campaign_header(detail::ParseContext& ctx, const toml::t
   {
     const toml::table* t = root.table("campaign", true);
     detail::Section s(ctx, t, "campaign", t != nullptr ? line_of(*t) : 1);
-    camp.name = s.string("name", true).value_or("");
-    camp.description = s.string("description", false).value_or("");
+    const auto name = s.string("name", true);
+    const auto description = s.string("description", false);
     const auto base = s.string("base", true);
-    if (base) camp.base_case = file.parent_path() / *base;
     s.finish();
+    if (name) detail::check_name(ctx, ctx.line_of("campaign.name"), "campaign.name", *name);
+    if (description)
+      detail::check_text(ctx, ctx.line_of("campaign.description"), "campaign.description", *description);
+    if (base && base->empty()) ctx.add(ctx.line_of("campaign.base"), "campaign.base", "must not be empty.");
+    if (base) detail::check_text(ctx, ctx.line_of("campaign.base"), "campaign.base", *base);
+    camp.name = name.value_or("");
+    camp.description = description.value_or("");
+    if (base) camp.base_case = file.parent_path() / *base;
   }
   root.known("sweep");
   const toml::array* sweeps = root_table["sweep"].as_array();
@@ -148,6 +163,18 @@ const toml::array* read_campaign_header(detail::ParseContext& ctx, const toml::t
     ctx.add(1, "sweep", "a campaign needs at least one [[sweep]] table.");
   root.finish();
   return sweeps;
+}
+
+// A dotted case key of `set` or `vary`: parts of letters, digits, '_' and
+// '-' (a material's name), so no key can smuggle text into a job's case.
+void check_dotted_key(detail::ParseContext& ctx, int line, const std::string& where, const std::string& key) {
+  bool ok = !key.empty() && key.front() != '.' && key.back() != '.' && key.find("..") == std::string::npos;
+  for (char ch : key)
+    ok = ok && ((ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+                ch == '.' || ch == '_' || ch == '-');
+  if (!ok)
+    ctx.add(line, where,
+            fmt::format("'{}' is not a dotted case key such as \"driving.pressure\".", printable(key)));
 }
 
 struct Sweep {
@@ -168,6 +195,7 @@ std::vector<Axis> sweep_axes(detail::ParseContext& ctx, const toml::table* vary,
                 "must be a non-empty array of the values to sweep.");
         continue;
       }
+      check_dotted_key(ctx, line_of(v), fmt::format("sweep.{}.vary", sweep_name), std::string(k.str()));
       axes.push_back({std::string(k.str()), arr});
     }
   return axes;
@@ -176,9 +204,15 @@ std::vector<Axis> sweep_axes(detail::ParseContext& ctx, const toml::table* vary,
 Sweep read_sweep(detail::ParseContext& ctx, const toml::table& st, std::size_t si) {
   detail::Section s(ctx, &st, fmt::format("sweep[{}]", si), line_of(st));
   Sweep sweep;
-  sweep.name = s.string("name", true).value_or(fmt::format("sweep{}", si));
+  const auto name = s.string("name", true);
+  // The sweep's name starts every job's name, folder and case name.
+  if (name) detail::check_name(ctx, ctx.line_of(s.full("name")), s.full("name"), *name);
+  sweep.name = name.value_or(fmt::format("sweep{}", si));
   const toml::table* vary = s.table("vary", false);
   sweep.set = s.table("set", false);
+  if (sweep.set != nullptr)
+    for (const auto& [k, v] : *sweep.set)
+      check_dotted_key(ctx, line_of(v), fmt::format("sweep.{}.set", sweep.name), std::string(k.str()));
   s.known("engines");
   sweep.engines = engine_list(ctx, st, sweep.name);
   s.finish();
@@ -215,13 +249,19 @@ struct JobBase {
   const std::string& case_name;
 };
 
+// The jobs of a sweep, the product of its axes' lengths; a double, so a
+// product too large for any integer still prints as a count.
+double job_count(const Sweep& sweep) {
+  double total = 1.0;
+  for (const auto& a : sweep.axes) total *= static_cast<double>(a.values->size());
+  return total;
+}
+
 // Appends to `jobs` every job of sweep `si` that parses as a case; the rest become issues.
-void expand_sweep(detail::ParseContext& ctx, const toml::table& st, std::size_t si,
+void expand_sweep(detail::ParseContext& ctx, const toml::table& st, const Sweep& sweep, std::size_t si,
                   const JobBase& base, std::set<std::string>& job_names,
                   std::vector<CampaignJob>& jobs) {
-  const Sweep sweep = read_sweep(ctx, st, si);
-  std::size_t total = 1;
-  for (const auto& a : sweep.axes) total *= a.values->size();
+  const auto total = static_cast<std::size_t>(job_count(sweep));
   for (std::size_t j = 0; j < total; ++j) {
     CampaignJob job;
     job.sweep = sweep.name;
@@ -256,21 +296,35 @@ Campaign load_campaign(const std::filesystem::path& file) {
   const toml::array* sweeps = read_campaign_header(ctx, root_table, file, camp);
   if (!ctx.issues.empty()) throw CaseError(std::move(ctx.issues));
 
-  const std::string base_text = read_text(camp.base_case, "base case named by campaign.base");
-  // Parse the base on its own first, so its errors name the base file.
-  const Case base_case = parse_case(base_text, camp.base_case.string());
-  const toml::table base_table = toml::parse(base_text, camp.base_case.string());
-  const JobBase base{file, base_table, base_case.name};
-
-  std::set<std::string> job_names;
+  // Every sweep is read, and the jobs counted, before any job is built: a
+  // campaign past the limit is refused at once, not after minutes of parsing.
+  std::vector<std::pair<std::size_t, Sweep>> sweep_list;
+  double jobs_total = 0.0;
   for (std::size_t si = 0; si < sweeps->size(); ++si) {
     const toml::table* st = sweeps->get(si)->as_table();
     if (st == nullptr) {
       ctx.add(line_of(*sweeps->get(si)), fmt::format("sweep[{}]", si), "each [[sweep]] must be a table.");
       continue;
     }
-    expand_sweep(ctx, *st, si, base, job_names, camp.jobs);
+    sweep_list.emplace_back(si, read_sweep(ctx, *st, si));
+    jobs_total += job_count(sweep_list.back().second);
   }
+  if (jobs_total > static_cast<double>(kMaxCampaignJobs))
+    ctx.add(line_of(*sweeps), "sweep",
+            fmt::format("the campaign expands to {:.0f} jobs, more than the {} the suite accepts; split it into "
+                        "several campaigns or shorten its [sweep.vary] lists.", jobs_total, kMaxCampaignJobs));
+  if (!ctx.issues.empty()) throw CaseError(std::move(ctx.issues));
+
+  const std::string base_text = read_text(camp.base_case, "base case named by campaign.base",
+                                          {file.string(), ctx.line_of("campaign.base"), "campaign.base", ""});
+  // Parse the base on its own first, so its errors name the base file.
+  const Case base_case = parse_case(base_text, camp.base_case.string());
+  const toml::table base_table = toml::parse(base_text, camp.base_case.string());
+  const JobBase base{file, base_table, base_case.name};
+
+  std::set<std::string> job_names;
+  for (const auto& [si, sweep] : sweep_list)
+    expand_sweep(ctx, *sweeps->get(si)->as_table(), sweep, si, base, job_names, camp.jobs);
   if (!ctx.issues.empty()) throw CaseError(std::move(ctx.issues));
   return camp;
 }

@@ -25,6 +25,7 @@ void read_materials(detail::ParseContext& ctx, Section& root, Case& c) {
   Section mats(ctx, t, "materials", t != nullptr ? line_of(*t) : 0);
   for (const auto& [name, table] : mats.subtables()) {
     Section s(ctx, table, "materials." + name, line_of(*table));
+    detail::check_name(ctx, line_of(*table), "materials." + name, name);
     Material m;
     m.name = name;
     m.density = s.number("density", true, detail::positive()).value_or(0.0);
@@ -182,12 +183,17 @@ void read_collision(detail::ParseContext& ctx, Section& root, Case& c) {
   col.duration = s.number_or("duration", 0.0, detail::non_negative());
   col.output_interval = s.number_or("output_interval", 0.0, detail::non_negative());
   col.a = read_body(ctx, s, "a", false);
+  // The other geometry's table would be ignored: it is an error instead.
+  const std::string other = col.b_is_wall ? "b" : "wall";
+  if (!geometry) s.known(other);
+  else if (s.table(other, false) != nullptr)
+    ctx.add(ctx.line_of(s.full(other)), s.full(other),
+            fmt::format("[{}] does not belong to a {} case, which takes body b from [{}]; remove it.",
+                        s.full(other), *geometry, s.full(col.b_is_wall ? "wall" : "b")));
   if (col.b_is_wall) {
-    s.known("b");
     col.b = read_body(ctx, s, "wall", true);
     col.wall_radius = col.b.radius;
   } else {
-    s.known("wall");
     col.b = read_body(ctx, s, "b", false);
   }
   s.finish();
@@ -212,14 +218,17 @@ Case parse_case(const std::string& text, const std::string& file_label) {
   {
     const toml::table* t = root.table("case", true);
     Section s(ctx, t, "case", t != nullptr ? line_of(*t) : 1);
-    c.name = s.string("name", true).value_or("");
-    c.description = s.string("description", false).value_or("");
+    const auto name = s.string("name", true);
+    const auto description = s.string("description", false);
     const auto kind = s.string("kind", true, {"shear", "collision"});
     c.kind = kind.value_or("shear") == "collision" ? CaseKind::collision : CaseKind::shear;
     s.finish();
-    if (!c.name.empty() && c.name.find_first_of("/\\ \t") != std::string::npos)
-      ctx.add(ctx.line_of("case.name"), "case.name",
-              "must be usable as a folder name (no spaces or slashes).");
+    // The name becomes a folder and reaches engine decks; the description
+    // never leaves the case text, so it stays free but must be one line.
+    if (name) detail::check_name(ctx, ctx.line_of("case.name"), "case.name", *name);
+    if (description) detail::check_text(ctx, ctx.line_of("case.description"), "case.description", *description);
+    c.name = name.value_or("");
+    c.description = description.value_or("");
   }
   read_materials(ctx, root, c);
   read_contact(ctx, root, c);

@@ -1,12 +1,89 @@
 // Checks that need more than one key: referenced materials, geometry that
-// can hold the case, and a time step inside the stability bound.
+// can hold the case, a time step inside the stability bound, output
+// intervals that fit the run; and the rule for names and free text.
 #include "case_validate.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 
+#include "dembench/error.hpp"
+
+namespace dembench {
+
+namespace {
+
+bool is_name_char(char ch) {
+  return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '.' ||
+         ch == '_' || ch == '-';
+}
+
+bool is_control(char ch) {
+  const auto u = static_cast<unsigned char>(ch);
+  return u < 0x20 || u == 0x7f;
+}
+
+std::string char_words(char ch) {
+  if (ch == '\n') return "a newline";
+  if (ch == '\f') return "a form feed";
+  if (ch == ' ') return "a space";
+  const auto u = static_cast<unsigned char>(ch);
+  if (is_control(ch) || u >= 0x80) return fmt::format("the byte \\x{:02x}", u);
+  return fmt::format("'{}'", ch);
+}
+
+}  // namespace
+
+std::string printable(const std::string& value) {
+  std::string out;
+  for (char ch : value) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (is_control(ch) || u >= 0x80) out += fmt::format("\\x{:02x}", u);
+    else out += ch;
+  }
+  return out;
+}
+
+std::string name_problem(const std::string& value) {
+  if (value.empty()) return "must not be empty.";
+  if (value.size() > kMaxNameLength)
+    return fmt::format("is {} characters long; a name may have at most {}.", value.size(), kMaxNameLength);
+  for (char ch : value)
+    if (!is_name_char(ch))
+      return fmt::format("'{}' contains {}; a name may hold only letters, digits, '.', '_' and '-', because it "
+                         "becomes a folder name and reaches engine decks and scripts.",
+                         printable(value), char_words(ch));
+  if (value.front() == '.' || value.front() == '-')
+    return fmt::format("'{}' starts with '{}'; a name must start with a letter, a digit or '_'.", value,
+                       value.front());
+  return {};
+}
+
+void require_safe_name(const std::string& what, const std::string& value) {
+  const std::string problem = name_problem(value);
+  if (!problem.empty())
+    throw EngineError(fmt::format("{} is not written into an engine input: the name {}", what, problem));
+}
+
+}  // namespace dembench
+
 namespace dembench::detail {
+
+void check_name(ParseContext& ctx, int line, const std::string& key, const std::string& value) {
+  const std::string problem = name_problem(value);
+  if (!problem.empty()) ctx.add(line, key, problem);
+}
+
+void check_text(ParseContext& ctx, int line, const std::string& key, const std::string& value) {
+  for (char ch : value)
+    if (is_control(ch)) {
+      ctx.add(line, key, fmt::format("contains {}; free text must be one line without control characters.",
+                                     char_words(ch)));
+      return;
+    }
+  if (value.size() > kMaxTextLength)
+    ctx.add(line, key, fmt::format("is {} bytes long; at most {} are allowed.", value.size(), kMaxTextLength));
+}
 
 namespace {
 
@@ -38,6 +115,17 @@ void check_run_length(ParseContext& ctx, const std::string& dt_key, double dt, d
     ctx.add(line, dt_key,
             fmt::format("the run would take {:.3g} steps of {:.3g} s, more than the {:.0e} the suite accepts.", steps,
                         dt, kMaxSteps));
+}
+
+// An output interval (s) becomes a step count with llround; one past
+// kMaxSteps (INT64_MAX overflows llround) is refused, naming its key.
+void check_interval(ParseContext& ctx, const std::string& key, double interval, double dt) {
+  if (!(interval > 0.0 && std::isfinite(dt) && dt > 0.0)) return;
+  const double steps = interval / dt;
+  if (!(steps <= kMaxSteps))
+    ctx.add(ctx.line_of(key), key,
+            fmt::format("the interval is {:.3g} s, {:.3g} steps of {:.3g} s, more than the {:.0e} the suite "
+                        "accepts.", interval, steps, dt, kMaxSteps));
 }
 
 void validate_shear(const Case& c, ParseContext& ctx) {
@@ -78,6 +166,8 @@ void validate_shear(const Case& c, ParseContext& ctx) {
                         sc.time.dt, dq.dt_stability_bound));
   check_run_length(ctx, sc.time.dt > 0 ? "time.dt" : "time.dt_fraction", dq.dt,
                    sc.protocol.compaction_max_time + dq.preshear_time + dq.production_time_max);
+  check_interval(ctx, "output.frame_interval_strain", sc.output.frame_interval, dq.dt);
+  check_interval(ctx, "output.wall_interval_strain", sc.output.wall_interval, dq.dt);
   if (sc.protocol.preshear_strain >= sc.protocol.max_strain)
     ctx.add(ctx.line_of("protocol.preshear_strain"), "protocol.preshear_strain",
             "the pre-shear strain must be smaller than max_strain, or there is no production window.");
@@ -104,6 +194,12 @@ void validate_collision(const Case& c, ParseContext& ctx) {
             fmt::format("dt = {:.4g} s is above the stability bound 0.2 x Rayleigh time = {:.4g} s.",
                         col.dt, dq.dt_stability_bound));
   check_run_length(ctx, col.dt > 0 ? "collision.dt" : "collision.dt_fraction", dq.dt, dq.collision_duration);
+  if (col.output_interval > dq.collision_duration)
+    ctx.add(ctx.line_of("collision.output_interval"), "collision.output_interval",
+            fmt::format("output_interval = {:.4g} s is longer than the run ({:.4g} s), so no frame after the "
+                        "first would be written.", col.output_interval, dq.collision_duration));
+  else
+    check_interval(ctx, "collision.output_interval", col.output_interval, dq.dt);
 }
 
 }  // namespace

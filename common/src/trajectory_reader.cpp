@@ -1,11 +1,14 @@
 // Reader of the common trajectory. Everything is validated when the file is
 // opened (schema, version, every dataset's presence and shape), so the
 // extractor can trust what it gets and a bad file fails with one clear message.
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
+#include "dembench/case.hpp"
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
 #include "hdf5_util.hpp"
 
@@ -52,12 +55,11 @@ WallForceSampling read_force_sampling(hid_t walls, const h5::Where& w) {
 // Distinguishes a missing file, the remains of an unfinished run and a non-HDF5 file.
 void require_hdf5_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) {
-    std::filesystem::path partial = path;
-    partial += ".partial";
-    if (std::filesystem::exists(partial))
+    const auto partials = partial_files_of(path);
+    if (!partials.empty())
       throw SchemaError(fmt::format("{}: no such file; only {} exists, the remains of a run that "
                                     "did not finish.",
-                                    path.string(), partial.string()));
+                                    path.string(), partials.front().string()));
     throw SchemaError(fmt::format("{}: no such file.", path.string()));
   }
   if (H5Fis_hdf5(path.c_str()) <= 0)
@@ -103,6 +105,50 @@ void read_header(hid_t root, const h5::Where& w, TrajectoryHeader& header) {
   const auto units = h5::read_attr_string(root, "units", w, root_name);
   if (units != "SI") w.fail(root_name, fmt::format("declares units '{}', not 'SI'", units));
   header.case_text = read_case_text(root, w);
+  // Runs are matched across engines by this digest: it must be the case's
+  // own (hashed as the writers' Case::sha256 does). An empty one claims nothing.
+  Case hashed;
+  hashed.source_text = header.case_text;
+  const std::string digest = hashed.sha256();
+  if (!header.case_sha256.empty() && header.case_sha256 != digest)
+    w.fail("dataset '/case'", fmt::format("has SHA-256 {}, but the root attribute case_sha256 "
+                                          "claims {}", digest, header.case_sha256));
+}
+
+// Values no engine writes: NaN or infinity anywhere, sizes that are not positive.
+void require_finite(const h5::Where& w, const char* dataset, const double* v, std::size_t count,
+                    const std::string& where_in) {
+  for (std::size_t k = 0; k < count; ++k)
+    if (!std::isfinite(v[k]))
+      w.fail(fmt::format("dataset '{}'", dataset),
+             fmt::format("holds {} at {}{}, not a finite number", v[k], where_in, k));
+}
+
+void require_finite(const h5::Where& w, const char* dataset, const Vec3List& v,
+                    const std::string& where_in) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!v[k].allFinite())
+      w.fail(fmt::format("dataset '{}'", dataset),
+             fmt::format("holds a non-finite value at {}{}", where_in, k));
+}
+
+void require_positive(const h5::Where& w, const char* dataset, const std::vector<double>& v) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!(v[i] > 0.0 && std::isfinite(v[i])))
+      w.fail(fmt::format("dataset '{}'", dataset),
+             fmt::format("holds {} at row {}, not a finite positive number", v[i], i));
+}
+
+// Frames are snapshots in time order; strictly, so that no two share a time.
+// Wall samples may repeat a time, but never go back.
+void require_increasing(const h5::Where& w, const char* dataset, const std::vector<double>& t,
+                        bool strictly) {
+  require_finite(w, dataset, t.data(), t.size(), "row ");
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (strictly ? !(t[k] > t[k - 1]) : t[k] < t[k - 1])
+      w.fail(fmt::format("dataset '{}'", dataset),
+             fmt::format("goes from {} at row {} to {} at row {}: times must {}", t[k - 1], k - 1,
+                         t[k], k, strictly ? "increase" : "not decrease"));
 }
 
 void read_box(hid_t root, const h5::Where& w, Box& box) {
@@ -115,6 +161,12 @@ void read_box(hid_t root, const h5::Where& w, Box& box) {
   box.periodic_z = periodic[2] != 0;
   box.y_min = h5::read_attr_double(g.get(), "y_min", w, "group '/box'");
   box.y_max = h5::read_attr_double(g.get(), "y_max", w, "group '/box'");
+  // Lx = Lz = 0 is a collision case's state: no periodic box.
+  if (!(box.lx >= 0.0 && box.lz >= 0.0 && std::isfinite(box.lx) && std::isfinite(box.lz) &&
+        std::isfinite(box.y_min) && std::isfinite(box.y_max)))
+    w.fail("group '/box'", fmt::format("has Lx = {}, Lz = {}, y_min = {}, y_max = {}: each must be "
+                                       "finite, Lx and Lz not negative",
+                                       box.lx, box.lz, box.y_min, box.y_max));
 }
 
 void read_particles(hid_t root, const h5::Where& w, ParticleTable& p) {
@@ -141,6 +193,8 @@ void read_particles(hid_t root, const h5::Where& w, ParticleTable& p) {
       w.fail("dataset '/particles/kind'", fmt::format("holds {} at row {}, not a known kind (0-3)", int{kind[i]}, i));
     p.kind[i] = static_cast<ParticleKind>(kind[i]);
   }
+  require_positive(w, "/particles/radius", p.radius);
+  require_positive(w, "/particles/density", p.density);
   p.material_names = h5::read_attr_strings(g.get(), "material_names", w, "group '/particles'");
   for (std::size_t i = 0; i < un; ++i)
     if (p.material[i] < 0 || static_cast<std::size_t>(p.material[i]) >= p.material_names.size())
@@ -155,6 +209,9 @@ std::size_t check_frames(hid_t root, const h5::Where& w, long long n) {
   const auto f = static_cast<long long>(tdims[0]);
   for (const char* name : {"frames/position", "frames/velocity", "frames/angular_velocity"})
     expect_shape(w, name, h5::dims_of(root, name, w), {f, n, 3});
+  std::vector<double> time(static_cast<std::size_t>(f));
+  h5::read_rows(root, "frames/time", H5T_NATIVE_DOUBLE, time.data(), 0, time.size(), w);
+  require_increasing(w, "/frames/time", time, true);
   return static_cast<std::size_t>(f);
 }
 
@@ -188,6 +245,9 @@ std::size_t check_walls(hid_t root, const h5::Where& w, TrajectoryHeader& header
   const auto t = static_cast<long long>(tdims[0]);
   for (const char* name : {"walls/top_position", "walls/top_force", "walls/bottom_force"})
     expect_shape(w, name, h5::dims_of(root, name, w), {t, 3});
+  std::vector<double> time(static_cast<std::size_t>(t));
+  h5::read_rows(root, "walls/time", H5T_NATIVE_DOUBLE, time.data(), 0, time.size(), w);
+  require_increasing(w, "/walls/time", time, false);
   return static_cast<std::size_t>(t);
 }
 
@@ -243,6 +303,10 @@ Frame TrajectoryReader::frame(std::size_t i) const {
   h5::read_rows(m.file.get(), "frames/velocity", H5T_NATIVE_DOUBLE, f.velocity.data(), i, 1, m.where);
   h5::read_rows(m.file.get(), "frames/angular_velocity", H5T_NATIVE_DOUBLE,
                 f.angular_velocity.data(), i, 1, m.where);
+  const std::string at = fmt::format("frame {}, particle ", i);
+  require_finite(m.where, "/frames/position", f.position, at);
+  require_finite(m.where, "/frames/velocity", f.velocity, at);
+  require_finite(m.where, "/frames/angular_velocity", f.angular_velocity, at);
   return f;
 }
 
@@ -265,6 +329,10 @@ ContactList TrajectoryReader::contacts(std::size_t i) const {
   for (const auto& pr : c.pair)
     if (pr[0] < 0 || pr[0] >= n || pr[1] < 0 || pr[1] >= n)
       m.where.fail("dataset '/contacts/pair'", fmt::format("names a particle index outside 0..{}", n - 1));
+  const std::string at = fmt::format("frame {}, contact ", i);
+  require_finite(m.where, "/contacts/overlap", c.overlap.data(), count, at);
+  require_finite(m.where, "/contacts/force_normal", c.force_normal, at);
+  require_finite(m.where, "/contacts/force_tangential", c.force_tangential, at);
   return c;
 }
 
@@ -277,6 +345,9 @@ std::vector<WallSample> TrajectoryReader::walls() const {
   h5::read_rows(m.file.get(), "walls/top_position", H5T_NATIVE_DOUBLE, top.data(), 0, t, m.where);
   h5::read_rows(m.file.get(), "walls/top_force", H5T_NATIVE_DOUBLE, topf.data(), 0, t, m.where);
   h5::read_rows(m.file.get(), "walls/bottom_force", H5T_NATIVE_DOUBLE, botf.data(), 0, t, m.where);
+  require_finite(m.where, "/walls/top_position", top, "sample ");
+  require_finite(m.where, "/walls/top_force", topf, "sample ");
+  require_finite(m.where, "/walls/bottom_force", botf, "sample ");
   std::vector<WallSample> out(t);
   for (std::size_t i = 0; i < t; ++i) out[i] = WallSample{time[i], top[i], topf[i], botf[i]};
   return out;

@@ -1,6 +1,6 @@
 // Writer of the common trajectory (docs/trajectory_schema.md). Frames are
 // appended as they come so an engine never holds a whole run in memory; the
-// file only gets its final name in close(), so a killed run leaves NAME.partial.
+// file only gets its final name in close(), so a killed run leaves NAME.PID-N.partial.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
 #include "hdf5_util.hpp"
 
@@ -160,14 +161,11 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, Trajectory
   h5::silence_errors();
   auto& m = *impl_;
   m.final_path = path;
-  m.partial_path = path;
-  m.partial_path += ".partial";
-  m.where.file = m.partial_path.string();
   m.n = p.size();
   check_particle_columns(p, path);
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::error_code ec;
-  std::filesystem::remove(m.partial_path, ec);
+  check_output_path(path, {}, "the trajectory writer");
+  m.partial_path = create_partial_file(path);
+  m.where.file = m.partial_path.string();
   m.file = h5::Handle(H5Fcreate(m.partial_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                       H5Fclose);
   if (!m.file.valid())
@@ -258,7 +256,7 @@ void TrajectoryWriter::close() {
   if (H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL) < 0)
     w.fail("the file", "could not be flushed");
   m.file.reset();
-  std::filesystem::rename(m.partial_path, m.final_path);
+  commit_partial_file(m.partial_path, m.final_path);
   m.closed = true;
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,10 @@ Trajectory sample(std::size_t n = 5, std::size_t frames = 3) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
   Trajectory t;
-  t.header = {"test", "1.2.3", "sample", std::string(64, 'a'), "[case]\nname = \"sample\"\n", ""};
+  // The digest is the case text's own: the reader refuses any other.
+  t.header = {"test", "1.2.3", "sample",
+              "d18fbd49020e5ca4690fddacf6145ee0cbced4374dd05daed6e237b3faf58e56",
+              "[case]\nname = \"sample\"\n", ""};
   t.box = {0.09, 0.054, true, true, -0.001, 0.2};
   t.particles.material_names = {"acetate", "steel"};
   for (std::size_t i = 0; i < n; ++i) {
@@ -131,7 +135,7 @@ TEST(Trajectory, RoundTripsEveryDataset) {
   const auto p = scratch("roundtrip.h5");
   write_trajectory(p, t);
   EXPECT_TRUE(fs::exists(p));
-  EXPECT_FALSE(fs::exists(p.string() + ".partial"));
+  EXPECT_TRUE(partial_files_of(p).empty());
   expect_equal(t, read_trajectory(p));
   TrajectoryReader r(p);
   EXPECT_EQ(r.frame_count(), 3u);
@@ -184,7 +188,7 @@ TEST(Trajectory, WriterKilledBeforeCloseLeavesOnlyPartial) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_FALSE(fs::exists(p));
-  EXPECT_TRUE(fs::exists(p.string() + ".partial"));
+  EXPECT_EQ(partial_files_of(p).size(), 1U);
   const auto msg = error_of(p);
   EXPECT_NE(msg.find("did not finish"), std::string::npos) << msg;
 }
@@ -198,7 +202,7 @@ TEST(Trajectory, DestroyedWithoutCloseLeavesOnlyPartial) {
     w.append_frame(t.frames[0]);
   }
   EXPECT_FALSE(fs::exists(p));
-  EXPECT_TRUE(fs::exists(p.string() + ".partial"));
+  EXPECT_EQ(partial_files_of(p).size(), 1U);
 }
 
 TEST(Trajectory, TruncatedFileGivesAClearError) {

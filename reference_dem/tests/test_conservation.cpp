@@ -122,6 +122,22 @@ TEST(Conservation, SerialRunsAreBitIdentical) {
   EXPECT_EQ(run(), run());
 }
 
+// At a fixed thread count a run is reproducible to the bit (docs/design.md,
+// "Threads and determinism"): the pairs are split among threads statically
+// and the per-thread forces summed in thread order. Across thread counts the
+// summation order differs, so only statistics agree.
+TEST(Conservation, ThreadedRunsAreBitIdenticalAtAFixedThreadCount) {
+  auto run = [] {
+    Config c = periodic_config(0.7, 0.5);
+    c.threads = 2;
+    Simulation sim(c, dense_block(true, 6));
+    sim.setup();
+    for (int k = 0; k < 2000; ++k) sim.step();
+    return std::make_pair(sim.positions(), sim.angular_velocities());
+  };
+  EXPECT_EQ(run(), run());
+}
+
 // The AVX-512 copy of the force pass must not change a single bit.
 TEST(Conservation, WideVectorsGiveTheSameNumbers) {
   if (!Simulation::wide_vectors_available()) GTEST_SKIP() << "this CPU or build has no AVX-512 pass";

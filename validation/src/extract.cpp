@@ -33,7 +33,27 @@ double rel2(const Measurement& m, double power = 1.0) {
   return r * r;
 }
 
+void require(bool ok, const std::string& option, const std::string& what, double given) {
+  if (!ok)
+    throw Error(fmt::format("The extract option {} must be {}; {} was given.", option, what, given));
+}
+
+// The frame and wall-sample times must increase: the window and the wall
+// series are found by binary search, and a file's reader checks only files.
+void require_time_order(const Trajectory& t, const std::string& label) {
+  for (std::size_t k = 0; k < t.frames.size(); ++k)
+    if (!std::isfinite(t.frames[k].time) || (k > 0 && !(t.frames[k].time > t.frames[k - 1].time)))
+      throw SchemaError(fmt::format("{}: frame {} is at t = {} s{}; frame times must be finite and "
+                                    "increase.", label, k, t.frames[k].time,
+                                    k > 0 ? fmt::format(", after {} s", t.frames[k - 1].time) : ""));
+  for (std::size_t k = 0; k < t.walls.size(); ++k)
+    if (!std::isfinite(t.walls[k].time) || (k > 0 && t.walls[k].time < t.walls[k - 1].time))
+      throw SchemaError(fmt::format("{}: wall sample {} is at t = {} s; wall sample times must be "
+                                    "finite and not decrease.", label, k, t.walls[k].time));
+}
+
 void validate_input(const Trajectory& t, const std::string& label, const ExtractOptions& opt) {
+  validate_options(opt);
   if (t.frames.empty()) throw Error(fmt::format("{} has no frames: nothing to extract.", label));
   const std::size_t n = t.particles.size();
   for (const auto& f : t.frames)
@@ -41,16 +61,14 @@ void validate_input(const Trajectory& t, const std::string& label, const Extract
       throw SchemaError(fmt::format(
           "{}: frame at t = {} has {} positions and {} velocities for {} particles.", label, f.time,
           f.position.size(), f.velocity.size(), n));
-  if (t.particles.kind.size() != n || t.particles.radius.size() != n)
+  if (t.particles.kind.size() != n || t.particles.radius.size() != n ||
+      t.particles.density.size() != n)
     throw SchemaError(fmt::format("{}: /particles arrays differ in length.", label));
-  // More than 1e4 bins across a bed of tens of diameters is a typo, not a
-  // resolution: refuse it rather than allocate without bound.
-  if (!(opt.bin_width_d >= 1e-3 && opt.bin_width_d <= 1e3))
-    throw Error(fmt::format("The velocity-profile bin width must be between 0.001 and 1000 "
-                            "diameters; {} was given.", opt.bin_width_d));
-  if (!(opt.wall_exclusion_d >= 0.0 && std::isfinite(opt.wall_exclusion_d)))
-    throw Error(fmt::format("The wall exclusion must be a non-negative number of diameters; {} "
-                            "was given.", opt.wall_exclusion_d));
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(t.particles.radius[i] > 0.0 && std::isfinite(t.particles.radius[i])))
+      throw SchemaError(fmt::format("{}: particle {} has radius {} m; radii must be finite and "
+                                    "positive.", label, i, t.particles.radius[i]));
+  require_time_order(t, label);
 }
 
 // Drops leading blocks of the front where any main series still drifts
@@ -165,6 +183,31 @@ void complete_run_info(const Trajectory& t, const Groups& g, RunInfo& r) {
 
 }  // namespace
 
+void validate_options(const ExtractOptions& o) {
+  const auto finite = [](double x) { return std::isfinite(x); };
+  require(finite(o.wall_exclusion_d) && o.wall_exclusion_d >= 0.0, "--wall-exclusion",
+          "a finite number of diameters, 0 or more", o.wall_exclusion_d);
+  require(finite(o.bin_width_d) && o.bin_width_d > 0.0, "--bin-width",
+          "a finite number of diameters greater than 0", o.bin_width_d);
+  require(finite(o.local_half_width_d) && o.local_half_width_d > 0.0, "local_half_width_d",
+          "a finite number of diameters greater than 0", o.local_half_width_d);
+  require(finite(o.stop_intruder_distance_d) && o.stop_intruder_distance_d >= 0.0,
+          "stop_intruder_distance_d", "a finite number of diameters, 0 or more",
+          o.stop_intruder_distance_d);
+  require(finite(o.stationarity_sigma) && o.stationarity_sigma > 0.0, "stationarity_sigma",
+          "a finite number greater than 0", o.stationarity_sigma);
+  require(finite(o.health_pressure_tolerance) && o.health_pressure_tolerance > 0.0,
+          "health_pressure_tolerance", "a finite fraction greater than 0",
+          o.health_pressure_tolerance);
+  require(finite(o.health_gap_drift_max) && o.health_gap_drift_max > 0.0, "health_gap_drift_max",
+          "a finite fraction greater than 0", o.health_gap_drift_max);
+  if (o.t_start) require(finite(*o.t_start), "--t-start", "a finite time in s", *o.t_start);
+  if (o.t_end) require(finite(*o.t_end), "--t-end", "a finite time in s", *o.t_end);
+  if (o.t_start && o.t_end && !(*o.t_start < *o.t_end))
+    throw Error(fmt::format("The extract option --t-end ({} s) must be later than --t-start ({} s).",
+                            *o.t_end, *o.t_start));
+}
+
 Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptions& opt) {
   const std::string label = info.source.empty() ? std::string("the trajectory") : info.source;
   validate_input(t, label, opt);
@@ -172,7 +215,13 @@ Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptio
   o.run = info;
   const Groups g = group_particles(t.particles);
   if (g.bed.empty()) throw Error(fmt::format("{} has no bed particles.", label));
+  if (g.bottom.empty())
+    throw Error(fmt::format("{} has no bottom wall particles (kind wall_bottom): every height the "
+                            "extractor measures is taken from the bottom wall's surface.", label));
   complete_run_info(t, g, o.run);
+  if (!(o.run.diameter > 0.0 && std::isfinite(o.run.diameter)))
+    throw Error(fmt::format("{}: the mean diameter d is {} m, not a finite positive length.", label,
+                            o.run.diameter));
   if (!(o.run.lx > 0.0 && o.run.lz > 0.0))
     throw Error(fmt::format("{}: the box size Lx, Lz is not positive.", label));
   const double area = o.run.lx * o.run.lz;

@@ -127,6 +127,27 @@ double coordination(const FrameContext& c, std::size_t fi, const Region& r,
   return nb_in > 0 ? static_cast<double>(nc) / static_cast<double>(nb_in) : kNaN;
 }
 
+// The bed between the walls less the exclusion, cut into bins of the
+// requested width (at least 3, for a slope; at most kMaxProfileBins).
+Region central_region(const FrameContext& c, double time, double bottom, double top) {
+  const double exclusion = c.opt.wall_exclusion_d * c.d;
+  Region r{bottom + exclusion, top - exclusion, 0, 0.0};
+  if (!(r.b - r.a > c.d))
+    throw Error(fmt::format(
+        "{}: at t = {} s the central region (walls at y = {} and {} m, less the wall exclusion "
+        "--wall-exclusion of {} d at each) is thinner than one diameter.",
+        c.label, time, bottom, top, c.opt.wall_exclusion_d));
+  const double bins = std::floor((r.b - r.a) / (c.opt.bin_width_d * c.d));
+  if (!(bins <= kMaxProfileBins))
+    throw Error(fmt::format(
+        "{}: at t = {} s a bin width (--bin-width) of {} d cuts the {:.4g} m central region "
+        "into {:.3g} velocity-profile bins, more than the {:.0f} allowed.",
+        c.label, time, c.opt.bin_width_d, r.b - r.a, bins, kMaxProfileBins));
+  r.bins = static_cast<std::size_t>(std::max(3.0, bins));
+  r.width = (r.b - r.a) / static_cast<double>(r.bins);
+  return r;
+}
+
 }  // namespace
 
 Groups group_particles(const ParticleTable& p) {
@@ -161,7 +182,6 @@ std::vector<double> FrameSeries::gap() const {
 FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) {
   const Trajectory& t = c.t;
   const auto& rad = t.particles.radius;
-  const double exclusion = c.opt.wall_exclusion_d * c.d;
   const double stop_distance = c.opt.stop_intruder_distance_d * c.d;
   const std::size_t n = t.particles.size();
   FrameSeries fs;
@@ -175,7 +195,7 @@ FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) 
       win.end_reason = "requested";
       break;
     }
-    const double bottom = c.groups.bottom.empty() ? t.box.y_min : surface(f, c.groups.bottom, rad, 1.0);
+    const double bottom = surface(f, c.groups.bottom, rad, 1.0);  // extract() requires the wall
     const double top = c.groups.top.empty() ? top_from_walls(t, f.time) : surface(f, c.groups.top, rad, -1.0);
     double clearance = kNaN;
     for (auto i : c.groups.intruder) {
@@ -186,14 +206,7 @@ FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) 
       win.end_reason = "intruder near bottom wall";
       break;
     }
-    Region r{bottom + exclusion, top - exclusion, 0, 0.0};
-    if (!(r.b - r.a > c.d))
-      throw Error(fmt::format(
-          "{}: at t = {} s the central region (walls at y = {} and {} m, minus {} d each) is "
-          "thinner than one diameter.",
-          c.label, f.time, bottom, top, c.opt.wall_exclusion_d));
-    r.bins = static_cast<std::size_t>(std::max(3.0, std::floor((r.b - r.a) / (c.opt.bin_width_d * c.d))));
-    r.width = (r.b - r.a) / static_cast<double>(r.bins);
+    const Region r = central_region(c, f.time, bottom, top);
     const Bins bins = velocity_bins(c, f, r);
     fs.frame.push_back(fi);
     fs.time.push_back(f.time);

@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "dembench/adapter_support.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/error.hpp"
 #include "dembench/validation/observables.hpp"
 
@@ -221,14 +221,9 @@ Observables read_observables(const std::filesystem::path& file) {
   return observables_from_json(j, file.string());
 }
 
-// The suite's one atomic write (adapter_support.hpp), under the name the
-// validation code has always used.
-void write_text_atomically(const std::filesystem::path& file, const std::string& text) {
-  write_text_file_atomically(file, text);
-}
 
 void write_observables(const std::filesystem::path& file, const Observables& o) {
-  write_text_atomically(file, to_json(o).dump(2) + "\n");
+  write_text_file_atomically(file, to_json(o).dump(2) + "\n");
 }
 
 std::string format_table(const Observables& o) {

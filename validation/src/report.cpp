@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/validation/criteria.hpp"
 #include "dembench/validation/rigidity.hpp"
 #include "report_parts.hpp"
@@ -186,6 +187,14 @@ ReportOutcome write_report(const ReportOptions& opt) {
   res.excluded = suite.excluded().size();
   res.html = opt.html.empty() ? opt.dir / "report.html" : opt.html;
   res.markdown = opt.markdown.empty() ? fs::path(res.html).replace_extension(".md") : opt.markdown;
+  // Checked before any figure is drawn, so nothing is lost and no time is spent.
+  std::vector<fs::path> inputs = files;
+  inputs.push_back(crit_path);
+  check_output_path(res.html, inputs, "report -o");
+  check_output_path(res.markdown, inputs, "report --markdown");
+  if (fs::absolute(res.html).lexically_normal() == fs::absolute(res.markdown).lexically_normal())
+    throw Error(fmt::format("report: the HTML page and the Markdown summary are both {}; name two files.",
+                            res.html.string()));
 
   std::map<std::string, std::string> figures;
   std::string figure_note;
@@ -218,7 +227,7 @@ ReportOutcome write_report(const ReportOptions& opt) {
 
   h << "<h2>Criteria</h2>\n<pre>" << html_escape(read_file(crit_path)) << "</pre>\n";
   h << kPageTail;
-  write_text_atomically(res.html, h.str());
+  write_text_file_atomically(res.html, h.str());
 
   // Markdown summary for CI logs.
   std::ostringstream md;
@@ -230,7 +239,7 @@ ReportOutcome write_report(const ReportOptions& opt) {
      << kVerdictRule << "\n\n"
      << checks_markdown(suite) << excluded_markdown(suite) << rigidity_markdown(rigidity);
   res.markdown_text = md.str();
-  write_text_atomically(res.markdown, res.markdown_text);
+  write_text_file_atomically(res.markdown, res.markdown_text);
   return res;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dembench/error.hpp"
+#include "dembench/output_file.hpp"
 #include "dembench/plotting.hpp"
 #include "report_parts.hpp"
 
@@ -47,7 +48,7 @@ std::map<std::string, std::string> render_figures(const ReportOptions& opt,
   fs::create_directories(work);
   const fs::path in = work / "series.json";
   // A scratch file in a private temporary folder: no reader can see it half-written.
-  write_text_atomically(in, series.dump());
+  write_text_file_atomically(in, series.dump());
   PlotScript plot;
   plot.script = opt.plot_script.empty() ? default_plot_script() : opt.plot_script;
   plot.args = {in.string(), work.string()};

@@ -283,3 +283,26 @@ TEST(Report, EmbedsTheRigidityFigure) {
   ASSERT_NE(figure, std::string::npos);
   EXPECT_GT(figure, section);  // drawn in its section, after the tables
 }
+
+// Issue #17 item 3: `report D -o D/x.obs.json` overwrote one of its inputs.
+TEST(Report, AnOutputThatIsOneOfItsInputsIsRefusedAndTheInputKept) {
+  const fs::path dir = make_campaign_dir("self_output", false);
+  fs::path input;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename() == "beta.obs.json") input = e.path();
+  ASSERT_FALSE(input.empty());
+  const std::string before = slurp(input);
+  auto opt = options_for(dir, false);
+  opt.html = input;
+  try {
+    dv::write_report(opt);
+    ADD_FAILURE() << "the report was written over " << input;
+  } catch (const dembench::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is also an input"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(slurp(input), before);
+  opt.html = dir / "page.html";
+  opt.markdown = input;
+  EXPECT_THROW(dv::write_report(opt), dembench::Error);
+  EXPECT_EQ(slurp(input), before);
+}

@@ -131,7 +131,7 @@ TEST_F(YadeConverter, MapsRawOutputOntoTheCommonTrajectory) {
   raw.write(dir_ / "raw.h5");
   dembench::TrajectoryHeader h;
   h.case_name = "fixture";
-  h.case_sha256 = std::string(64, '0');
+  h.case_sha256 = "c99665452eec82f1a1599b9fe0cd28d280427944edba3dfde3d559b3289a598c";  // of case_text
   h.case_text = "name = 'fixture'\n";
   dembench::Box box;
   box.lx = 0.05;

@@ -1,6 +1,6 @@
 #pragma once
 // Small pieces every adapter needs, written once: the trajectory header of a
-// run, an atomic text write, the tail of an engine's logs for an error, and a
+// run, the tail of an engine's logs for an error, and a
 // process run that reports progress while it lasts.
 #include <filesystem>
 #include <functional>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dembench/case.hpp"
+#include "dembench/output_file.hpp"  // write_text_file_atomically, for the adapters
 #include "dembench/subprocess.hpp"
 #include "dembench/trajectory.hpp"
 
@@ -20,11 +21,6 @@ inline constexpr int kLogTailLines = 25;
 // `engine_version` wrote for case `c`.
 TrajectoryHeader trajectory_header(const Case& c, const std::string& engine, const std::string& engine_version,
                                    WallForceSampling sampling = WallForceSampling::instantaneous);
-
-// Writes `text` to a temporary file beside `file` and renames it over
-// `file`, so a reader never sees half a file; creates the parent folder.
-// Throws Error naming the file when it cannot.
-void write_text_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 // The last `lines` lines of the first log that exists, followed by those of
 // every other existing, non-empty log under a "--- NAME ---" line; empty when

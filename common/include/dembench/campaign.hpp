@@ -30,6 +30,10 @@ struct Campaign {
   std::vector<CampaignJob> jobs;
 };
 
+// The most jobs one campaign may expand to (cases/SCHEMA.md, "Campaigns"):
+// counted before any job is built, so a runaway sweep is refused at once.
+inline constexpr std::size_t kMaxCampaignJobs = 10000;
+
 Campaign load_campaign(const std::filesystem::path& file);  // throws CaseError
 
 // A case with dotted keys set to TOML literals (e.g. {"geometry.box_x_d",

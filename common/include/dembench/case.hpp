@@ -196,4 +196,18 @@ double hertz_contact_time(double m_eff, double r_eff, double y_eff, double v);
 // Rayleigh wave time pi R sqrt(rho/G) / (0.1631 nu + 0.8766).
 double rayleigh_time(double radius, const Material& m, double stiffness_scale);
 
+// Names that reach file names, engine decks and scripts (case, material,
+// campaign and sweep names; cases/SCHEMA.md, "Names"): 1 to kMaxNameLength
+// characters of [A-Za-z0-9._-], not starting with '.' or '-'. LIGGGHTS
+// splits its input on any whitespace (\f included) and treats '#', '$' and
+// '&' specially, so nothing else may reach a deck.
+inline constexpr std::size_t kMaxNameLength = 100;
+// Empty when `value` is a safe name, else the sentence saying why it is not.
+std::string name_problem(const std::string& value);
+// The emitters' own guard: throws EngineError naming `what` unless `value`
+// is a safe name, so no caller can put an unchecked string into a deck.
+void require_safe_name(const std::string& what, const std::string& value);
+// `value` with control and non-ASCII bytes written as \xNN, for messages.
+std::string printable(const std::string& value);
+
 }  // namespace dembench

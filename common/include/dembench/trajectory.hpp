@@ -105,8 +105,9 @@ struct Trajectory {
   Timing timing;
 };
 
-// Streaming writer: opens NAME.partial, renames to NAME on close(). A writer
-// destroyed without close() (or a killed process) leaves only NAME.partial.
+// Streaming writer: writes NAME.PID-N.partial, a file of its own
+// (output_file.hpp), and renames it to NAME on close(). A writer destroyed
+// without close() (or a killed process) leaves only that partial file.
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::filesystem::path& path, TrajectoryHeader header, const Box& box,

@@ -133,6 +133,18 @@ struct ExtractOptions {
   double health_gap_drift_max = 0.02;
 };
 
+// The most velocity-profile bins one frame may have. A bed is tens of
+// diameters high, so more than this is a mistyped bin width (or a diameter
+// that does not fit the box), not a resolution: refused, not allocated.
+inline constexpr double kMaxProfileBins = 1e5;
+
+// Throws Error naming the option (by its `dembench extract` flag where it
+// has one) unless every width, distance and tolerance is finite and not
+// negative, the bin width, the local half-width, the stationarity sigma and
+// the health tolerances positive, and t_start, t_end finite with
+// t_start < t_end. extract() calls it, so every caller is protected.
+void validate_options(const ExtractOptions& options);
+
 // Names of the values extract() fills (those that the run supports).
 namespace obs {
 inline constexpr const char* shear_rate = "shear_rate";
@@ -172,7 +184,6 @@ Observables observables_from_json(const nlohmann::json& j, const std::string& la
 Observables read_observables(const std::filesystem::path& file);
 // Atomic: written to a temporary file in the same folder, then renamed.
 void write_observables(const std::filesystem::path& file, const Observables& o);
-void write_text_atomically(const std::filesystem::path& file, const std::string& text);
 
 // A readable table of the values, for the terminal.
 std::string format_table(const Observables& o);

@@ -2,19 +2,17 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <string>
-#include <thread>
+
+#include "dembench/machine_load.hpp"
 
 namespace dembench::cli {
 
-std::string wanted_wait_policy(int threads, int cores, double load) {
+std::string wanted_wait_policy(int threads, int free_cores) {
   if (threads < 2) return {};  // one thread never waits at a barrier
-  const double free_cores = static_cast<double>(cores) - load;
-  return free_cores < static_cast<double>(threads) - 0.5 ? "passive" : "";
+  return free_cores < threads ? "passive" : "";
 }
 
 int requested_threads(int argc, const char* const* argv) {
@@ -35,10 +33,7 @@ void choose_wait_policy(int argc, char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
   const int threads = requested_threads(argc, argv);
   if (threads < 2) return;
-  double load = 0.0;
-  std::ifstream("/proc/loadavg") >> load;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  const std::string policy = wanted_wait_policy(threads, cores, load);
+  const std::string policy = wanted_wait_policy(threads, free_cores());
   if (policy.empty()) return;
   ::setenv("OMP_WAIT_POLICY", policy.c_str(), 1);
   ::execv("/proc/self/exe", argv);

@@ -9,10 +9,10 @@
 
 namespace dembench::cli {
 
-// The policy for `threads` OpenMP threads on `cores` logical CPUs under a
-// 1-minute load average `load` (from other processes): "passive" when fewer
-// cores are free than there are threads, "" (the runtime's default) else.
-std::string wanted_wait_policy(int threads, int cores, double load);
+// The policy for `threads` OpenMP threads when `free_cores` cores are free
+// (machine_load.hpp): "passive" when there are fewer of them than threads,
+// "" (the runtime's default) else.
+std::string wanted_wait_policy(int threads, int free_cores);
 
 // The largest --threads value on the command line (1 when none).
 int requested_threads(int argc, const char* const* argv);

@@ -22,6 +22,7 @@ add_library(dembench_common
   src/run_plan_shear.cpp
   src/adapter_support.cpp
   src/output_file.cpp
+  src/machine_load.cpp
   src/state_match.cpp
   src/plotting.cpp
 )

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "conformance.hpp"
+#include "dembench/machine_load.hpp"
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/reference_prepare.hpp"
@@ -220,6 +221,11 @@ TEST_P(QuickShear, MeetsTheShearCellClaimsOnTwoRanks) {
   const std::string engine = GetParam();
   if (const auto why = unavailable(engine); !why.empty()) GTEST_SKIP() << why;
   if (engine_capabilities(engine).max_ranks < 2) GTEST_SKIP() << engine << " runs no MPI ranks";
+  // With another process on a rank's core, each message waits for a time
+  // slice: under two busy processes this run took 6 steps/s, against
+  // thousands idle, and no timeout fits both. The run needs its two cores.
+  if (const int free = free_cores(); free < 2)
+    GTEST_SKIP() << "two MPI ranks need two free cores; " << free << " are free now (other processes hold the rest)";
   // Two ranks on a 2-core machine whose second core is contended run
   // several times slower than one: a shorter window keeps the test short.
   check_claims(run_quick(engine, 2, 0.1, 0.75), engine);

@@ -169,11 +169,11 @@ TEST(CliHostile, BrokenJsonIsNamed) {
 // 10: the wait policy follows the free cores (the restart itself is
 // exercised by every threaded run of the executable).
 TEST(WaitPolicy, PassiveWhenThreadsOutnumberTheFreeCores) {
-  EXPECT_EQ(dembench::cli::wanted_wait_policy(1, 2, 5.0), "");
-  EXPECT_EQ(dembench::cli::wanted_wait_policy(2, 2, 0.1), "");
-  EXPECT_EQ(dembench::cli::wanted_wait_policy(2, 2, 1.0), "passive");
-  EXPECT_EQ(dembench::cli::wanted_wait_policy(4, 2, 0.0), "passive");
-  EXPECT_EQ(dembench::cli::wanted_wait_policy(8, 16, 3.0), "");
+  EXPECT_EQ(dembench::cli::wanted_wait_policy(1, 0), "");
+  EXPECT_EQ(dembench::cli::wanted_wait_policy(2, 2), "");
+  EXPECT_EQ(dembench::cli::wanted_wait_policy(2, 1), "passive");
+  EXPECT_EQ(dembench::cli::wanted_wait_policy(4, 2), "passive");
+  EXPECT_EQ(dembench::cli::wanted_wait_policy(8, 13), "");
   const char* argv[] = {"dembench", "campaign", "x.toml", "--threads", "3", "--threads=5", "--threads", "junk"};
   EXPECT_EQ(dembench::cli::requested_threads(8, argv), 5);
   const char* none[] = {"dembench", "run"};

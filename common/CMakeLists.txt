@@ -23,6 +23,7 @@ add_library(dembench_common
   src/adapter_support.cpp
   src/output_file.cpp
   src/machine_load.cpp
+  src/series_checks.cpp
   src/state_match.cpp
   src/plotting.cpp
 )

@@ -9,6 +9,7 @@
 #include "dembench/case.hpp"
 #include "dembench/error.hpp"
 #include "dembench/output_file.hpp"
+#include "dembench/series_checks.hpp"
 #include "dembench/trajectory.hpp"
 #include "hdf5_util.hpp"
 
@@ -133,22 +134,22 @@ void require_finite(const h5::Where& w, const char* dataset, const Vec3List& v,
 }
 
 void require_positive(const h5::Where& w, const char* dataset, const std::vector<double>& v) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!(v[i] > 0.0 && std::isfinite(v[i])))
-      w.fail(fmt::format("dataset '{}'", dataset),
-             fmt::format("holds {} at row {}, not a finite positive number", v[i], i));
+  if (const auto i = first_not_positive(v))
+    w.fail(fmt::format("dataset '{}'", dataset),
+           fmt::format("holds {} at row {}, not a finite positive number", v[*i], *i));
 }
 
 // Frames are snapshots in time order; strictly, so that no two share a time.
 // Wall samples may repeat a time, but never go back.
 void require_increasing(const h5::Where& w, const char* dataset, const std::vector<double>& t,
                         bool strictly) {
-  require_finite(w, dataset, t.data(), t.size(), "row ");
-  for (std::size_t k = 1; k < t.size(); ++k)
-    if (strictly ? !(t[k] > t[k - 1]) : t[k] < t[k - 1])
-      w.fail(fmt::format("dataset '{}'", dataset),
-             fmt::format("goes from {} at row {} to {} at row {}: times must {}", t[k - 1], k - 1,
-                         t[k], k, strictly ? "increase" : "not decrease"));
+  const auto k = first_out_of_order(t, strictly);
+  if (!k) return;
+  if (!std::isfinite(t[*k]))
+    w.fail(fmt::format("dataset '{}'", dataset), fmt::format("holds {} at row {}, not a finite number", t[*k], *k));
+  w.fail(fmt::format("dataset '{}'", dataset),
+         fmt::format("goes from {} at row {} to {} at row {}: times must {}", t[*k - 1], *k - 1, t[*k], *k,
+                     strictly ? "increase" : "not decrease"));
 }
 
 void read_box(hid_t root, const h5::Where& w, Box& box) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "dembench/error.hpp"
+#include "dembench/series_checks.hpp"
 #include "dembench/validation/stats.hpp"
 #include "extract_internal.hpp"
 
@@ -41,15 +42,17 @@ void require(bool ok, const std::string& option, const std::string& what, double
 // The frame and wall-sample times must increase: the window and the wall
 // series are found by binary search, and a file's reader checks only files.
 void require_time_order(const Trajectory& t, const std::string& label) {
-  for (std::size_t k = 0; k < t.frames.size(); ++k)
-    if (!std::isfinite(t.frames[k].time) || (k > 0 && !(t.frames[k].time > t.frames[k - 1].time)))
-      throw SchemaError(fmt::format("{}: frame {} is at t = {} s{}; frame times must be finite and "
-                                    "increase.", label, k, t.frames[k].time,
-                                    k > 0 ? fmt::format(", after {} s", t.frames[k - 1].time) : ""));
-  for (std::size_t k = 0; k < t.walls.size(); ++k)
-    if (!std::isfinite(t.walls[k].time) || (k > 0 && t.walls[k].time < t.walls[k - 1].time))
-      throw SchemaError(fmt::format("{}: wall sample {} is at t = {} s; wall sample times must be "
-                                    "finite and not decrease.", label, k, t.walls[k].time));
+  std::vector<double> times;
+  for (const auto& f : t.frames) times.push_back(f.time);
+  if (const auto k = first_out_of_order(times, true))
+    throw SchemaError(fmt::format("{}: frame {} is at t = {} s{}; frame times must be finite and "
+                                  "increase.", label, *k, times[*k],
+                                  *k > 0 ? fmt::format(", after {} s", times[*k - 1]) : ""));
+  times.clear();
+  for (const auto& w : t.walls) times.push_back(w.time);
+  if (const auto k = first_out_of_order(times, false))
+    throw SchemaError(fmt::format("{}: wall sample {} is at t = {} s; wall sample times must be "
+                                  "finite and not decrease.", label, *k, times[*k]));
 }
 
 void validate_input(const Trajectory& t, const std::string& label, const ExtractOptions& opt) {
@@ -64,10 +67,9 @@ void validate_input(const Trajectory& t, const std::string& label, const Extract
   if (t.particles.kind.size() != n || t.particles.radius.size() != n ||
       t.particles.density.size() != n)
     throw SchemaError(fmt::format("{}: /particles arrays differ in length.", label));
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(t.particles.radius[i] > 0.0 && std::isfinite(t.particles.radius[i])))
-      throw SchemaError(fmt::format("{}: particle {} has radius {} m; radii must be finite and "
-                                    "positive.", label, i, t.particles.radius[i]));
+  if (const auto i = first_not_positive(t.particles.radius))
+    throw SchemaError(fmt::format("{}: particle {} has radius {} m; radii must be finite and "
+                                  "positive.", label, *i, t.particles.radius[*i]));
   require_time_order(t, label);
 }
 

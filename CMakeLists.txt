@@ -51,3 +51,6 @@ if(DEMBENCH_FUZZ)
   add_subdirectory(common/fuzz)
   add_subdirectory(validation/fuzz)
 endif()
+
+# cmake --install: the CLI, libraries, headers, data and dembenchConfig.cmake.
+include(dembench_install)

@@ -6,13 +6,28 @@
 
 namespace dembench {
 
-const std::vector<EngineInfo>& engine_registry() {
-  static const std::vector<EngineInfo> registry{
+namespace {
+std::vector<EngineInfo>& registry() {
+  static std::vector<EngineInfo> engines{
       {"reference", "reference_dem, the suite's own engine (in process)", make_reference_engine},
       {"liggghts", "LIGGGHTS-PUBLIC 3.8 (Debian package liggghts)", make_liggghts_engine},
       {"yade", "YADE 2023.02a (Debian package yade)", make_yade_engine},
+      {"lammps", "LAMMPS 29Sep2021 with GRANULAR (Debian package lammps)", make_lammps_engine},
   };
-  return registry;
+  return engines;
+}
+}  // namespace
+
+const std::vector<EngineInfo>& engine_registry() { return registry(); }
+
+void register_engine(EngineInfo info) {
+  if (info.name.empty() || !info.factory)
+    throw EngineError("register_engine() was given an engine without a name or a factory; both are needed.");
+  for (const auto& e : registry())
+    if (e.name == info.name)
+      throw EngineError(fmt::format("An engine named '{}' is registered already; give yours another name.",
+                                    info.name));
+  registry().push_back(std::move(info));
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& name) {

@@ -43,6 +43,9 @@ if(DEMBENCH_BUILD_TESTS)
   add_test(NAME cli.check_case_fails_on_bad_input
     COMMAND dembench check-case "${DEMBENCH_SOURCE_DIR}/common/tests/invalid_cases/missing_key.toml")
   set_tests_properties(cli.check_case_fails_on_bad_input PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME cli.version COMMAND dembench --version)
+  set_tests_properties(cli.version PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "^dembench ${PROJECT_VERSION}\n$")
   add_test(NAME cli.engines_finds_external_engines COMMAND dembench engines)
   set_tests_properties(cli.engines_finds_external_engines PROPERTIES LABELS engine
     PASS_REGULAR_EXPRESSION "liggghts +yes +[a-z]+ +3\\.8\\.0.*yade +yes +[a-z]+ +2023\\.02a")
@@ -83,4 +86,25 @@ if(DEMBENCH_BUILD_TESTS)
             -o ${CMAKE_CURRENT_BINARY_DIR}/bench_tiny/bench.json)
   set_tests_properties(cli.bench_tiny_every_engine PROPERTIES LABELS engine TIMEOUT 600
     PASS_REGULAR_EXPRESSION "reference .*liggghts .*yade ")
+endif()
+
+if(DEMBENCH_BUILD_TESTS)
+  # Issue #18: `dembench extract` streams (its peak memory against the
+  # trajectory's length), and what the commands print.
+  dembench_add_test(extract_memory_tests unit
+    SOURCES tests/test_extract_memory.cpp ${DEMBENCH_SOURCE_DIR}/validation/tests/synthetic.cpp
+    LIBS dembench::validation)
+  target_include_directories(extract_memory_tests PRIVATE ${DEMBENCH_SOURCE_DIR}/validation/tests)
+  target_compile_definitions(extract_memory_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
+  add_dependencies(extract_memory_tests dembench)
+  dembench_add_test(cli_messages_tests unit
+    SOURCES tests/test_cli_messages.cpp
+    LIBS dembench_cli)
+  target_compile_definitions(cli_messages_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
+  add_dependencies(cli_messages_tests dembench)
+  dembench_add_test(cli_engine_output_tests engine
+    SOURCES tests/test_cli_engine_output.cpp
+    LIBS dembench_cli)
+  target_compile_definitions(cli_engine_output_tests PRIVATE DEMBENCH_EXE="$<TARGET_FILE:dembench>")
+  add_dependencies(cli_engine_output_tests dembench)
 endif()

@@ -17,6 +17,8 @@
 #include "dembench/error.hpp"
 #include "dembench/reference_prepare.hpp"
 #include "dembench/subprocess.hpp"
+#include "engine_log.hpp"
+#include "progress_line.hpp"
 
 namespace dembench::cli {
 
@@ -120,6 +122,26 @@ void summarise(BenchResult& r) {
   }
 }
 
+namespace {
+
+// An entry of --engines: ENGINE, or ENGINE:LAW to run it under that contact
+// law (docs/contact_laws.md); the entry is the row's label either way.
+struct EngineUnderLaw {
+  std::string engine, law;
+};
+EngineUnderLaw engine_under_law(const std::string& entry) {
+  const auto colon = entry.find(':');
+  if (colon == std::string::npos) return {entry, {}};
+  return {entry.substr(0, colon), entry.substr(colon + 1)};
+}
+Case under_law(Case c, const std::string& entry) {
+  const std::string law = engine_under_law(entry).law;
+  if (!law.empty()) c.contact.law = law;
+  return c;
+}
+
+}  // namespace
+
 BenchResult run_bench(const BenchOptions& o) {
   BenchResult r;
   r.environment = environment(o);
@@ -127,18 +149,23 @@ BenchResult run_bench(const BenchOptions& o) {
   const State tile = [&] {
     if (!o.state_file.empty()) return read_state(o.state_file);
     fmt::print(stderr, "bench: preparing the tile state from {}\n", o.case_file.string());
-    return prepare_shear_state(tile_case, {}, o.threads);
+    ProgressLine line;
+    State s = prepare_shear_state(tile_case, [&line](const Progress& p) { line(p); }, o.threads);
+    line.finish();
+    return s;
   }();
   const auto n0 = static_cast<long long>(tile.particles.size());
   for (const auto& engine_name : o.engines) {
-    auto engine = make_engine(engine_name);
+    auto engine = make_engine(engine_under_law(engine_name).engine);
     const auto a = engine->probe();
     if (!a.found || !a.runnable)
       throw EngineError(fmt::format("Engine '{}' cannot be benchmarked: {}", engine_name,
                                     a.found ? "its adapter cannot run cases in this build." : a.reason));
     // Refused before any run, not after the first sizes.
-    check_supported(engine->capabilities(), tile_case);
+    check_supported(engine->capabilities(), under_law(tile_case, engine_name));
   }
+  RunCounter counter("bench");
+  counter.set_total(o.sizes.size() * o.engines.size() * static_cast<std::size_t>(std::max(o.repeats, 0)));
   for (const long long target : o.sizes) {
     // Tiles kx by kz, as square as the target allows.
     const double copies = std::max(1.0, static_cast<double>(target) / static_cast<double>(n0));
@@ -157,25 +184,29 @@ BenchResult run_bench(const BenchOptions& o) {
       BenchPoint p;
       p.engine = engine_name;
       p.n = n;
+      const Case run_case = under_law(c, engine_name);
       for (int rep = 0; rep < o.repeats; ++rep) {
-        auto engine = make_engine(engine_name);
+        auto engine = make_engine(engine_under_law(engine_name).engine);
         RunOptions ro;
         ro.threads = o.threads;
         ro.ranks = engine->capabilities().ranks_for(o.ranks);
         ro.write_output = false;
         ro.max_steps = o.steps;
         ro.timeout = std::chrono::seconds(o.timeout_seconds);
-        ro.work_dir = o.work_dir / fmt::format("{}-n{}-r{}", engine_name, n, rep);
+        ro.work_dir = o.work_dir / fmt::format("{}-n{}-r{}", engine_under_law(engine_name).engine,
+                                               n, rep) / engine_under_law(engine_name).law;
         fs::remove_all(ro.work_dir);
-        const auto res = engine->run(c, state, ro.work_dir / "unused.h5", ro);
+        counter.start(fmt::format("{} N = {} repeat {}/{}", engine_name, n, rep + 1, o.repeats));
+        const auto res = engine->run(run_case, state, ro.work_dir / "unused.h5", ro);
+        if (o.verbose) print_engine_log(res.log);
         if (res.timing.steps <= 0 || res.timing.loop_seconds <= 0)
           throw EngineError(fmt::format("Engine '{}' reported no loop timing for N = {}.", engine_name, n));
         p.steps = res.timing.steps;
         p.loop_seconds.push_back(res.timing.loop_seconds);
         p.startup_seconds.push_back(res.timing.startup_seconds);
-        fmt::print(stderr, "bench: {:<9} N = {:>7}  repeat {}/{}: {} steps in {:.3f} s ({:.3g} particle-steps/s)\n",
-                   engine_name, n, rep + 1, o.repeats, res.timing.steps, res.timing.loop_seconds,
-                   static_cast<double>(n * res.timing.steps) / res.timing.loop_seconds);
+        counter.done(fmt::format("{:<9} N = {:>7}  repeat {}/{}: {} steps in {:.3f} s ({:.3g} particle-steps/s)",
+                                 engine_name, n, rep + 1, o.repeats, res.timing.steps, res.timing.loop_seconds,
+                                 static_cast<double>(n * res.timing.steps) / res.timing.loop_seconds));
       }
       p.median_loop_seconds = median(p.loop_seconds);
       p.particle_steps_per_second = static_cast<double>(p.n * p.steps) / p.median_loop_seconds;
@@ -184,6 +215,7 @@ BenchResult run_bench(const BenchOptions& o) {
       r.points.push_back(p);
     }
   }
+  counter.finish();
   summarise(r);
   return r;
 }

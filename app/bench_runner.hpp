@@ -26,6 +26,7 @@ struct BenchOptions {
   std::filesystem::path state_file;  // the tile's prepared state; empty: prepare it
   std::filesystem::path work_dir;
   int timeout_seconds = 1800;
+  bool verbose = false;  // print each run's engine log (engine_log.hpp)
 };
 
 struct BenchPoint {

@@ -38,6 +38,8 @@ std::string state_case_text(const CampaignJob& job) {
     p->erase("stop_intruder_distance_d");
   }
   t.erase("output");
+  // The law acts from the pre-shear on; every law starts from one state.
+  if (auto* c = t["contact"].as_table()) c->erase("law");
   t["case"].as_table()->insert_or_assign("name", "state");
   t["case"].as_table()->erase("description");
   std::stringstream ss;

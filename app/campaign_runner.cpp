@@ -22,6 +22,7 @@
 
 #include "campaign_job.hpp"
 #include "campaign_layout.hpp"
+#include "engine_list.hpp"
 #include "job_log.hpp"
 #include "dembench/validation/observables.hpp"
 #include "dembench/campaign.hpp"
@@ -327,6 +328,8 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
     ro.dir = o.out;
     ro.html = o.out / "report.html";
     ro.figures = o.figures;
+    ro.reference_engine = reference_engine_name();
+    ro.own_laws = own_contact_laws();
     const auto outcome = validation::write_report(ro);
     s.claims_failed = outcome.claims_failed();
     s.report = outcome.html;

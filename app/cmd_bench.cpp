@@ -44,7 +44,9 @@ void register_bench(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "bench", "Per-step cost of each engine on the same replicated state (design §10): particle-steps/s, "
                "ratios to reference_dem, and the exponent of cost per step against N.");
-  cmd->add_option("--engines", a->engines, "Comma-separated engines (default: every installed one)");
+  cmd->add_option("--engines", a->engines,
+                  "Comma-separated engines (default: every installed one); ENGINE:LAW runs one under a contact "
+                  "law, e.g. reference:yade (docs/contact_laws.md)");
   cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',')->check(integer_in(1, 100'000'000));
   cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(positive());
   cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(positive());
@@ -60,6 +62,7 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--plot", a->plot, "PNG plot of cost per step against N (default: OUTPUT with .png)");
   cmd->add_option("--from", a->from, "Re-use a results JSON instead of measuring (for --check)")
       ->check(existing_file());
+  cmd->add_flag("-v,--verbose", a->options.verbose, "Also print each run's engine output (kept in its log otherwise)");
   cmd->add_option("--check", a->check, "Baseline JSON: fail when the scaling or the reference/LIGGGHTS "
                                        "ratio misses it")->check(existing_file());
   cmd->callback([a] {

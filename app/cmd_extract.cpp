@@ -7,7 +7,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "dembench/output_file.hpp"
-#include "dembench/trajectory.hpp"
+#include "dembench/validation/extract_stream.hpp"
 #include "dembench/validation/observables.hpp"
 
 namespace dembench::cli {
@@ -58,10 +58,8 @@ void register_extract(CLI::App& app) {
     std::filesystem::path out = args->output;
     if (out.empty() && !in.empty()) out = std::filesystem::path(in).replace_extension(".obs.json");
     check_output_path(out, {in}, "extract -o");
-    const Trajectory t = read_trajectory(in);
-    validation::RunInfo info = validation::run_info(t);
-    info.source = in.string();
-    const validation::Observables o = validation::extract(t, info, opt);
+    // Streamed: memory stays a few frames whatever the run's length.
+    const validation::Observables o = validation::extract_file(in, opt);
     validation::write_observables(out, o);
     if (!args->quiet) std::cout << validation::format_table(o);
     std::cout << fmt::format("wrote {}\n", out.string());

@@ -6,6 +6,8 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "dembench/engine.hpp"
+#include "engine_list.hpp"
 #include "dembench/validation/report.hpp"
 
 namespace dembench::cli {
@@ -43,6 +45,8 @@ void register_report(CLI::App& app) {
     opt.criteria = args->criteria;
     opt.plot_script = args->plot_script;
     opt.figures = !args->no_figures;
+    opt.reference_engine = reference_engine_name();
+    opt.own_laws = own_contact_laws();
     const validation::ReportOutcome r = validation::write_report(opt);
     std::cout << r.markdown_text << '\n'
               << fmt::format("wrote {} and {}\n", r.html.string(), r.markdown.string());

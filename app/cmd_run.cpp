@@ -14,6 +14,7 @@
 #include "dembench/reference_prepare.hpp"
 #include "dembench/state_match.hpp"
 #include "dembench/trajectory.hpp"
+#include "engine_log.hpp"
 #include "progress_line.hpp"
 
 namespace dembench::cli {
@@ -28,6 +29,7 @@ struct RunArgs {
   int threads = 1;
   int ranks = 1;
   int timeout = 0;
+  bool verbose = false;
 };
 
 void run_command(const RunArgs& a) {
@@ -55,8 +57,16 @@ void run_command(const RunArgs& a) {
   o.work_dir = a.work_dir.empty() ? std::filesystem::path(a.output).replace_extension(".work")
                                   : std::filesystem::path(a.work_dir);
   o.progress = [&line](const Progress& p) { line(p); };
-  const RunResult r = engine->run(c, state, a.output, o);
+  RunResult r;
+  try {
+    r = engine->run(c, state, a.output, o);
+  } catch (const EngineError& e) {
+    line.finish();
+    if (a.verbose) print_engine_log(e.log_path());
+    throw;
+  }
   line.finish();
+  if (a.verbose) print_engine_log(r.log);
   const double rate = r.timing.loop_seconds > 0
                           ? static_cast<double>(r.timing.steps) *
                                 static_cast<double>(state.particles.size()) / r.timing.loop_seconds
@@ -81,6 +91,7 @@ void register_run(CLI::App& app) {
   cmd->add_option("--timeout", args->timeout, "Give up after this many seconds (0: never)")
       ->check(non_negative());
   cmd->add_option("--work-dir", args->work_dir, "Engine work folder (decks, logs); default OUTPUT.work");
+  cmd->add_flag("-v,--verbose", args->verbose, "Also print the engine's own output (kept in its log otherwise)");
   cmd->callback([args] { run_command(*args); });
 }
 

@@ -12,6 +12,8 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "engine_list.hpp"
+#include "engine_log.hpp"
+#include "progress_line.hpp"
 #include "dembench/adapter_support.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/error.hpp"
@@ -32,6 +34,8 @@ struct VerifyOptions {
   std::vector<int> tests;
   bool plots = true;
   int timeout = 120;
+  std::string law;  // every engine under this [contact] law; empty: each its own
+  bool verbose = false;
 };
 
 // Asked-for tests that the suite does not have would otherwise give an empty
@@ -50,6 +54,10 @@ void run_verify(const VerifyOptions& o) {
   const auto suite = verification::load_suite(criteria, root);
   check_test_numbers(o.tests, suite, criteria);
   auto engines = o.engines.empty() ? installed_engines("verify") : split_engine_list(o.engines);
+  // By default, every installed engine that runs the law; one named that does
+  // not is refused (check_supported, before the first run).
+  if (!o.law.empty() && o.engines.empty())
+    std::erase_if(engines, [&](const auto& e) { return !engine_capabilities(e).runs_law(o.law); });
   if (engines.empty()) throw EngineError("No engine to verify: none is installed and runnable (see 'dembench engines').");
   // The reference baseline first, so the *_vs_reference criteria have it.
   std::stable_partition(engines.begin(), engines.end(),
@@ -59,8 +67,14 @@ void run_verify(const VerifyOptions& o) {
   settings.out_dir = o.out_dir;
   settings.timeout_seconds = o.timeout;
   settings.only_tests = o.tests;
-  settings.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  settings.law = o.law;
+  RunCounter counter("verify");
+  settings.planned = [&counter](std::size_t runs) { counter.set_total(runs); };
+  settings.starting = [&counter](const std::string& what) { counter.start(what); };
+  settings.progress = [&counter](const std::string& line) { counter.done(line); };
+  if (o.verbose) settings.engine_log = [](const fs::path& log) { print_engine_log(log); };
   const auto results = verification::run_suite(suite, engines, settings);
+  counter.finish();
   const fs::path json = o.out_dir / "verification.json";
   verification::write_results_json(json, suite, results);
   const std::string table = verification::format_table(results);
@@ -92,7 +106,10 @@ void register_verify(CLI::App& app) {
   cmd->add_option("--criteria", o.criteria, "Criteria file (default: verification/criteria.toml).")->check(existing_file());
   cmd->add_option("--tests", o.tests, "Only these test numbers (1-8).")->delimiter(',');
   cmd->add_option("--timeout", o.timeout, "Seconds allowed per engine run.")->check(positive());
+  cmd->add_option("--law", o.law, "Run every engine under this contact law (docs/contact_laws.md); default: each its own.")
+      ->check(CLI::IsMember(known_contact_laws()));
   cmd->add_flag("!--no-plots", o.plots, "Skip the matplotlib plots.");
+  cmd->add_flag("-v,--verbose", o.verbose, "Also print each engine run's own output (kept in its log otherwise).");
   cmd->callback([] { run_verify(o); });
 }
 

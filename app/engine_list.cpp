@@ -26,4 +26,10 @@ std::vector<std::string> installed_engines(const std::string& command) {
   return out;
 }
 
+std::map<std::string, std::string> own_contact_laws() {
+  std::map<std::string, std::string> out;
+  for (const auto& info : engine_registry()) out[info.name] = info.factory()->capabilities().own_law();
+  return out;
+}
+
 }  // namespace dembench::cli

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "dembench/error.hpp"
+#include "dembench/version.hpp"
 #include "wait_policy.hpp"
 
 namespace dembench::cli {
@@ -43,15 +44,18 @@ int main(int argc, char** argv) {
   CLI::App app{"dembench: one shear-cell case through several DEM engines, one trajectory "
                "format, one extractor, the paper's claims as checks."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("dembench ") + dembench::kVersion);
+  // `--help` lists the commands in this order: the order a new user needs
+  // them (app/tests/test_cli_messages.cpp).
   register_engines(app);
   register_check_case(app);
   register_prepare(app);
   register_run(app);
   register_extract(app);
   register_report(app);
+  register_campaign(app);
   register_verify(app);
   register_bench(app);
-  register_campaign(app);
   if (const auto msg = unknown_command(app, argc, argv); !msg.empty()) {
     std::cerr << "dembench: " << msg << '\n';
     return kExitUsage;

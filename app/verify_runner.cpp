@@ -26,6 +26,7 @@ JobResult run_job(const std::string& engine_name, const Job& job, const RunSetti
   opt.timeout = std::chrono::seconds(settings.timeout_seconds);
   const auto t0 = std::chrono::steady_clock::now();
   const auto run = engine->run(job.spec, make_collision_state(job.spec), dir / "trajectory.h5", opt);
+  if (settings.engine_log) settings.engine_log(run.log);
   JobResult r;
   r.engine = engine_name;
   r.test = job.test;
@@ -48,14 +49,18 @@ SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engine
   SuiteResult result;
   result.engines = engines;
   result.baseline = reference_engine_name();
+  result.law = settings.law;
   std::vector<Job> jobs;
   for (const auto& test : suite.tests) {
     if (!settings.only_tests.empty() &&
         std::find(settings.only_tests.begin(), settings.only_tests.end(), test.number) == settings.only_tests.end())
       continue;
     auto more = expand_jobs(test);
+    if (!settings.law.empty())
+      for (auto& job : more) job.spec.contact.law = settings.law;
     jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
+  if (settings.planned) settings.planned(jobs.size() * engines.size());
   for (const auto& engine_name : engines) {
     const auto engine = make_engine(engine_name);
     const auto availability = engine->probe();
@@ -67,6 +72,7 @@ SuiteResult run_suite(const Suite& suite, const std::vector<std::string>& engine
     // One run at a time: the HDF5 library of Debian is not thread-safe, and
     // the adapters convert engine output to HDF5 in process.
     for (const auto& job : jobs) {
+      if (settings.starting) settings.starting(fmt::format("{} test {} {}", engine_name, job.test, job.name));
       result.jobs.push_back(run_job(engine_name, job, settings));
       if (settings.progress) {
         const auto& r = result.jobs.back();

@@ -24,8 +24,9 @@ int bench_threads() {
   return s ? std::max(1, std::atoi(s)) : 1;
 }
 
-rdem::Config config(double lx, double lz) {
+rdem::Config config(double lx, double lz, rdem::ContactLaw law = rdem::ContactLaw::liggghts) {
   rdem::Config c;
+  c.law = law;
   c.lx = lx;
   c.lz = lz;
   c.materials = {rdem::Material{2.9e9 / 100.0, 0.43, 0.3}};
@@ -80,9 +81,9 @@ const std::vector<rdem::ParticleInit>& base_cell() {
 // k x k tiles of the base cell, sheared for a few hundred steps. Each
 // benchmark steps its own copy: sharing one let the state a benchmark timed
 // depend on how many iterations the ones before it ran.
-const rdem::Simulation& sheared(int k) {
-  static std::map<int, std::unique_ptr<rdem::Simulation>> cache;
-  auto& slot = cache[k];
+const rdem::Simulation& sheared(int k, rdem::ContactLaw law = rdem::ContactLaw::liggghts) {
+  static std::map<std::pair<int, rdem::ContactLaw>, std::unique_ptr<rdem::Simulation>> cache;
+  auto& slot = cache[{k, law}];
   if (!slot) {
     std::vector<rdem::ParticleInit> all;
     for (int a = 0; a < k; ++a)
@@ -92,7 +93,7 @@ const rdem::Simulation& sheared(int k) {
           p.x[2] += b * kLz;
           all.push_back(p);
         }
-    slot = std::make_unique<rdem::Simulation>(config(k * kLx, k * kLz), all);
+    slot = std::make_unique<rdem::Simulation>(config(k * kLx, k * kLz, law), all);
     rdem::ShearRunSpec spec;
     spec.top_velocity = kU;
     spec.max_steps = 300;
@@ -124,6 +125,21 @@ void BM_ContactKernel(benchmark::State& st) {
   report(st, sim);
 }
 
+// The same two benchmarks under YADE's law (docs/contact_laws.md): its
+// force pass is the default law's blocked pass with another law stage and the
+// last normals moved in and out, so the ratio to the two above is its cost.
+void BM_FullStepYadeLaw(benchmark::State& st) {
+  rdem::Simulation sim = sheared(static_cast<int>(st.range(0)), rdem::ContactLaw::yade);
+  for (auto _ : st) sim.step();
+  report(st, sim);
+}
+
+void BM_ContactKernelYadeLaw(benchmark::State& st) {
+  rdem::Simulation sim = sheared(static_cast<int>(st.range(0)), rdem::ContactLaw::yade);
+  for (auto _ : st) sim.evaluate_forces();
+  report(st, sim);
+}
+
 void BM_NeighbourRebuild(benchmark::State& st) {
   rdem::Simulation sim = sheared(static_cast<int>(st.range(0)));
   for (auto _ : st) sim.rebuild();
@@ -137,5 +153,7 @@ void BM_NeighbourRebuild(benchmark::State& st) {
 BENCHMARK(BM_FullStep)->Arg(1)->Arg(3)->Arg(9)->Iterations(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContactKernel)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighbourRebuild)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullStepYadeLaw)->Arg(1)->Arg(3)->Arg(9)->Iterations(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ContactKernelYadeLaw)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

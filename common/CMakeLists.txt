@@ -13,7 +13,9 @@ add_library(dembench_common
   src/hdf5_util.cpp
   src/trajectory_types.cpp
   src/trajectory_writer.cpp
+  src/trajectory_xdmf.cpp
   src/trajectory_reader.cpp
+  src/trajectory_reader_frames.cpp
   src/collision_state.cpp
   src/subprocess.cpp
   src/external_probe.cpp
@@ -28,8 +30,12 @@ add_library(dembench_common
   src/plotting.cpp
 )
 add_library(dembench::common ALIAS dembench_common)
+# dembench/version.hpp: the version of project() in the top CMakeLists.txt.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+  ${PROJECT_BINARY_DIR}/generated/include/dembench/version.hpp @ONLY)
 target_include_directories(dembench_common PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>)
 target_include_directories(dembench_common SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dembench_common
   PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus
@@ -50,6 +56,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_schema_defaults.cpp
       tests/test_hostile_strings.cpp
       tests/test_trajectory_hostile.cpp
+      tests/test_trajectory_xdmf.cpp
     LIBS dembench::common ${HDF5_C_LIBRARIES})
   target_include_directories(common_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   # Result files and state checks (issue #17 items 1, 3, 5, 9).

@@ -25,6 +25,7 @@ if(DEMBENCH_BUILD_TESTS)
   dembench_add_test(reference_dem_unit_tests unit
     SOURCES
       tests/test_contact_law.cpp
+      tests/test_contact_law_yade.cpp
       tests/test_collisions.cpp
       tests/test_oblique_impact.cpp
       tests/test_neighbor_list.cpp

@@ -18,6 +18,9 @@ PACKAGES=(
   python3 python3-h5py python3-numpy python3-matplotlib
   # headless browser for the report's rendering test
   chromium
+  # ParaView (liggghts recommends it) and an X server for pvbatch, which
+  # Debian builds for X only: the paraview.opens_trajectory test
+  paraview xvfb
 )
 
 missing=()

@@ -8,6 +8,7 @@ add_library(dembench_validation
   src/extract_walls.cpp
   src/extract_health.cpp
   src/extract_segregation.cpp
+  src/extract_stream.cpp
   src/run_info.cpp
   src/observables_json.cpp
   src/fits.cpp
@@ -22,12 +23,18 @@ add_library(dembench_validation
   src/check_mu.cpp
   src/check_beta.cpp
   src/agreement.cpp
+  src/law_decomposition.cpp
   src/rigidity.cpp
   src/report.cpp
   src/report_series.cpp
   src/report_figures.cpp
   src/report_tables.cpp
   src/report_rigidity.cpp
+  src/report_matrix.cpp
+  src/report_agreement.cpp
+  src/report_summary.cpp
+  src/report_runs.cpp
+  src/report_details.cpp
 )
 add_library(dembench::validation ALIAS dembench_validation)
 target_include_directories(dembench_validation PUBLIC
@@ -58,7 +65,16 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_check_density.cpp
       tests/test_check_beta.cpp
       tests/test_report.cpp
+      tests/test_report_matrix.cpp
       tests/test_rigidity.cpp
+      tests/test_law_decomposition.cpp
+    LIBS dembench::validation
+    TIMEOUT 120)
+  # The streaming extractor against the whole-file path (issue #18).
+  dembench_add_test(extract_stream_tests unit
+    SOURCES
+      tests/synthetic.cpp
+      tests/test_extract_stream.cpp
     LIBS dembench::validation
     TIMEOUT 120)
 endif()

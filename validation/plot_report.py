@@ -14,7 +14,8 @@ grey crosses in Fig. 2b only. Each fit is labelled with its check's verdict
 (green pass, red fail, amber inconclusive); a z(I) fit whose breakpoint the
 data cannot locate is drawn dashed. The "rigidity" figure (only when the runs
 hold several rigidities κ, from series["rigidity"]) colours by κ and tells
-engines apart by marker.
+engines apart by marker. Each entry of series["run_pictures"] (runs whose
+trajectory could be read) gets its small pictures from plot_report_runs.py.
 """
 import json
 import os
@@ -26,6 +27,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.dont_write_bytecode = True
 from plot_report_figures import fig2a, fig2b, fig3, fig4, fig5a, fig5b, rigidity  # noqa: E402
+import plot_report_runs  # noqa: E402
 
 
 # Each figure reads the part of the series it draws.
@@ -53,6 +55,8 @@ def main(argv):
             print(f"plot_report.py: unknown figure '{name}'", file=sys.stderr)
             return 2
         FIGURES[name](series, os.path.join(out, name + ".png"))
+    for run in series.get("run_pictures", []):
+        plot_report_runs.draw(run, out)
     return 0
 
 

@@ -113,7 +113,7 @@ Capabilities liggghts_capabilities() {
   caps.engine = kEngineName;
   caps.max_ranks = 1024;  // MPI through mpirun (openmpi-bin)
   caps.max_threads = 1;
-  caps.contact_laws = {"hertz tangential history"};  // design §4 exactly
+  caps.contact_laws = {"liggghts"};  // design §4 exactly
   caps.case_kinds = {CaseKind::shear, CaseKind::collision};
   caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};
   caps.boundaries = {Boundary::constant_pressure, Boundary::constant_volume};

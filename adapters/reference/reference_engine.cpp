@@ -135,7 +135,7 @@ Capabilities reference_capabilities() {
   caps.max_ranks = 1;
   caps.max_threads = 256;  // rdem::Config::threads is clamped to 1..256
   caps.reference_baseline = true;
-  caps.contact_laws = {"hertz tangential history"};  // design §4, as LIGGGHTS's
+  caps.contact_laws = {"liggghts", "yade"};  // its own (design §4) first; docs/contact_laws.md
   caps.case_kinds = {CaseKind::shear, CaseKind::collision};
   caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};
   caps.boundaries = {Boundary::constant_pressure, Boundary::constant_volume};

@@ -77,9 +77,16 @@ rdem::Config shear_config(const Case& c, int threads) {
                         q.top_wall_mass, threads);
 }
 
+// The plan's law: reference_dem's own (the common law) unless the case names YADE's.
+rdem::ContactLaw contact_law(const RunPlan& plan) {
+  return plan.law == "yade" ? rdem::ContactLaw::yade : rdem::ContactLaw::liggghts;
+}
+
 rdem::Config shear_config(const RunPlan& plan, const Box& box, int threads) {
-  return periodic_shear(box, plan.dt, plan.skin, plan.restitution, materials(plan), plan.load,
-                        plan.top_wall_mass, threads);
+  rdem::Config cfg = periodic_shear(box, plan.dt, plan.skin, plan.restitution, materials(plan),
+                                    plan.load, plan.top_wall_mass, threads);
+  cfg.law = contact_law(plan);
+  return cfg;
 }
 
 rdem::Config collision_config(const RunPlan& plan) {
@@ -89,6 +96,7 @@ rdem::Config collision_config(const RunPlan& plan) {
   cfg.dt = plan.dt;
   cfg.skin = plan.skin;
   cfg.restitution = plan.restitution;
+  cfg.law = contact_law(plan);
   cfg.materials = materials(plan);
   cfg.threads = 1;
   return cfg;

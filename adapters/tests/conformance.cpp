@@ -8,6 +8,7 @@
 
 #include "dembench/error.hpp"
 #include "dembench/toml_reader.hpp"
+#include "engine_cell.hpp"
 
 namespace dembench::enginetest {
 namespace {
@@ -54,7 +55,7 @@ Entry read_entry(ParseContext& ctx, const std::string& key, const toml::table& t
 }
 
 Table load() {
-  const auto file = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "adapters" / "tests" / "data" / "conformance.toml";
+  const auto file = data_root() / "adapters" / "tests" / "data" / "conformance.toml";
   const toml::table root_table = toml_reader::parse_file(file);
   ParseContext ctx;
   ctx.file = file.string();

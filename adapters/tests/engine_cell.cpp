@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "dembench/engine.hpp"
 
@@ -35,10 +36,24 @@ void add_particle(State& s, const Case& c, ParticleKind kind, const std::string&
   f.angular_velocity.push_back(Vec3::Zero());
 }
 
+fs::path& root_setting() {
+  static fs::path root = DEMBENCH_SOURCE_DIR;
+  return root;
+}
+
+std::vector<std::string>& engines_setting() {
+  static std::vector<std::string> names;
+  return names;
+}
+
 }  // namespace
 
+fs::path data_root() { return root_setting(); }
+void set_data_root(fs::path root) { root_setting() = std::move(root); }
+void set_engines_under_test(std::vector<std::string> names) { engines_setting() = std::move(names); }
+
 Case empty_cell_case(GravityMode mode) {
-  Case c = load_case(fs::path(DEMBENCH_SOURCE_DIR) / "adapters/tests/data/empty_cell.toml");
+  Case c = load_case(data_root() / "adapters/tests/data/empty_cell.toml");
   c.shear.gravity.mode = mode;
   return c;
 }
@@ -116,6 +131,7 @@ Trajectory run(const std::string& engine, const Case& c, const State& s, const s
 }
 
 std::vector<std::string> engine_names() {
+  if (!engines_setting().empty()) return engines_setting();
   std::vector<std::string> names;
   for (const auto& e : engine_registry()) names.push_back(e.name);
   return names;

@@ -45,7 +45,15 @@ std::string unavailable(const std::string& engine);
 // the trajectory it wrote.
 Trajectory run(const std::string& engine, const Case& c, const State& s, const std::string& tag);
 
-// The engines every claim is checked on (adapters/registry.cpp).
+// The engines every claim is checked on: every registered one
+// (adapters/registry.cpp), or those set_engines_under_test() named.
 std::vector<std::string> engine_names();
+void set_engines_under_test(std::vector<std::string> names);
+
+// Where the suite's data is (cases/, adapters/tests/data/): this source tree,
+// or what set_data_root() gave (an installed tree's share/dembench, for an
+// outside project: dembench/conformance_suite.hpp).
+std::filesystem::path data_root();
+void set_data_root(std::filesystem::path root);
 
 }  // namespace dembench::enginetest

@@ -2,8 +2,8 @@
 // each registered engine for every case in cases/collisions/ (OpenMM's
 // model), with tolerances from data/conformance.toml: momentum is conserved,
 // the rebound has the nominal restitution, the contact follows Hertz (design
-// §9), and an engine that declares reference_dem's contact law rebounds as
-// reference_dem does. Engine-specific law checks stay beside each adapter
+// §9), and reference_dem running the engine's own contact law rebounds as
+// the engine does. Engine-specific law checks stay beside each adapter
 // (e.g. the clamped normal force in adapters/yade/tests).
 #include <gtest/gtest.h>
 
@@ -31,18 +31,19 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> collision_cases() {
   std::vector<std::string> names;
-  for (const auto& f : fs::directory_iterator(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "collisions"))
+  for (const auto& f : fs::directory_iterator(data_root() / "cases" / "collisions"))
     if (f.path().extension() == ".toml") names.push_back(f.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
 
 Case collision_case(const std::string& name) {
-  return load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "collisions" / (name + ".toml"));
+  return load_case(data_root() / "cases" / "collisions" / (name + ".toml"));
 }
 
 struct Outcome {
   Vec3 va, vb;                  // velocities in the last frame
+  Vec3 wa, wb;                  // angular velocities in the last frame
   long long contact_frames = 0; // frames in which the spheres overlap
   double contact_time = 0.0;
   double max_overlap = 0.0;
@@ -66,6 +67,8 @@ Outcome measure(const Trajectory& t) {
   o.contact_time = static_cast<double>(o.contact_frames) * interval;
   o.va = t.frames.back().velocity[0];
   o.vb = t.frames.back().velocity[1];
+  o.wa = t.frames.back().angular_velocity[0];
+  o.wb = t.frames.back().angular_velocity[1];
   return o;
 }
 
@@ -160,26 +163,33 @@ void Collision::touches_and_overlaps_as_hertz_allows(const Outcome& o) const {
   EXPECT_LT(d_ratio, tol("damped_overlap_max"));
 }
 
-// Only an engine that declares reference_dem's law: one with its own law
-// (YADE's Hertz-Mindlin) is bounded by the claims above instead.
+// reference_dem runs the engine's own law where it has it (the common law
+// for LIGGGHTS, its emulation of YADE's for YADE: docs/contact_laws.md), and
+// then the two must rebound alike: what remains is the integration.
 void Collision::matches_reference_dem_where_the_law_is_the_same(const Outcome& l) const {
   const std::string reference = "reference";
-  const auto laws = engine_capabilities(engine_).contact_laws;
-  if (engine_ == reference || !unavailable(reference).empty() || laws != engine_capabilities(reference).contact_laws) {
+  const std::string law = engine_capabilities(engine_).own_law();
+  if (engine_ == reference || !unavailable(reference).empty() || !engine_capabilities(reference).runs_law(law)) {
     std::printf("%s %s: not compared with reference_dem (%s; law: %s)\n", engine_.c_str(), name_.c_str(),
-                engine_ == reference ? "it is the reference" : "another contact law or none to compare",
-                fmt::format("{}", fmt::join(laws, ", ")).c_str());
+                engine_ == reference ? "it is the reference" : "a law it does not run, or none to compare",
+                law.c_str());
     return;
   }
-  const Outcome r = run_case(reference, name_);
+  Case as_engine = case_;
+  as_engine.contact.law = law;
+  const Outcome r = measure(run(reference, as_engine, state_, "collision_" + name_ + "_law_" + law));
   const double scale = std::max(state_.frames[0].velocity[0].norm(), state_.frames[0].velocity[1].norm());
-  std::printf("%s vs reference %s: rebound differs by %.2e and %.2e of the impact speed; contact %lld vs %lld "
-              "steps\n",
-              engine_.c_str(), name_.c_str(), (l.va - r.va).norm() / scale, (l.vb - r.vb).norm() / scale,
+  const double ra = state_.particles.radius[0], rb = state_.particles.radius[1];
+  std::printf("%s vs reference with law '%s', %s: rebound differs by %.2e and %.2e, spin (x R) by %.2e and "
+              "%.2e of the impact speed; contact %lld vs %lld steps\n",
+              engine_.c_str(), law.c_str(), name_.c_str(), (l.va - r.va).norm() / scale,
+              (l.vb - r.vb).norm() / scale, ra * (l.wa - r.wa).norm() / scale, rb * (l.wb - r.wb).norm() / scale,
               l.contact_frames, r.contact_frames);
   explain("same_law_velocity");
   EXPECT_LE((l.va - r.va).norm(), tol("same_law_velocity") * scale);
   EXPECT_LE((l.vb - r.vb).norm(), tol("same_law_velocity") * scale);
+  EXPECT_LE(ra * (l.wa - r.wa).norm(), tol("same_law_velocity") * scale);
+  EXPECT_LE(rb * (l.wb - r.wb).norm(), tol("same_law_velocity") * scale);
   EXPECT_LE(std::abs(l.contact_frames - r.contact_frames), static_cast<long long>(tol("same_law_steps")));
 }
 

@@ -103,7 +103,7 @@ Capabilities yade_capabilities() {
   caps.engine = kEngineName;
   caps.max_ranks = 1;
   caps.max_threads = 256;  // OpenMP (OMP_NUM_THREADS, yade -j)
-  caps.contact_laws = {"hertz-mindlin"};  // Law2_ScGeom_MindlinPhys_Mindlin; README.md, "Mapping"
+  caps.contact_laws = {"yade"};  // Law2_ScGeom_MindlinPhys_Mindlin; README.md, "Mapping"
   caps.case_kinds = {CaseKind::shear, CaseKind::collision};
   caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};
   caps.boundaries = {Boundary::constant_pressure, Boundary::constant_volume};

@@ -14,9 +14,13 @@ const char* name_of(Boundary b) {
   return b == Boundary::constant_pressure ? "constant_pressure" : "constant_volume";
 }
 const char* name_of(GravityMode m) { return to_string(m); }
+const char* name_of(const std::string& s) { return s.c_str(); }
 
 template <class T>
 bool contains(const std::vector<T>& v, T x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+bool contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
@@ -41,10 +45,13 @@ void require(const Capabilities& caps, const Case& c, const std::vector<T>& supp
 bool Capabilities::supports(CaseKind k) const { return contains(case_kinds, k); }
 bool Capabilities::supports(GravityMode m) const { return contains(gravity_modes, m); }
 bool Capabilities::supports(Boundary b) const { return contains(boundaries, b); }
+bool Capabilities::runs_law(const std::string& law) const { return law.empty() || contains(contact_laws, law); }
+std::string Capabilities::own_law() const { return contact_laws.empty() ? std::string{} : contact_laws.front(); }
 int Capabilities::ranks_for(int ranks) const { return std::clamp(ranks, 1, std::max(1, max_ranks)); }
 
 void check_supported(const Capabilities& caps, const Case& c, const RunOptions& options) {
   require(caps, c, caps.case_kinds, c.kind, "case.kind");
+  if (!c.contact.law.empty()) require(caps, c, caps.contact_laws, c.contact.law, "contact.law");
   if (c.kind == CaseKind::shear) {
     require(caps, c, caps.gravity_modes, c.shear.gravity.mode, "gravity.mode");
     require(caps, c, caps.boundaries, c.shear.driving.boundary, "driving.boundary");

@@ -20,6 +20,11 @@ const char* to_string(GravityMode m) {
   return "?";
 }
 
+const std::vector<std::string>& known_contact_laws() {
+  static const std::vector<std::string> laws{"liggghts", "yade", "lammps"};
+  return laws;
+}
+
 double bed_gravity(GravityMode m, double g) { return m == GravityMode::full ? g : 0.0; }
 
 double intruder_gravity(GravityMode m, double g, double rho_light, double rho_heavy) {

@@ -43,6 +43,7 @@ void read_contact(detail::ParseContext& ctx, Section& root, Case& c) {
   Section s(ctx, t, "contact", t != nullptr ? line_of(*t) : 0);
   c.contact.restitution = s.number_or("restitution", 0.9, detail::in_open_closed(0.0, 1.0));
   c.contact.stiffness_scale = s.number_or("stiffness_scale", 100.0, detail::positive());
+  c.contact.law = s.string("law", false, known_contact_laws()).value_or("");
   s.finish();
 }
 

@@ -91,6 +91,7 @@ void check_state(const Case& c, const State& s) {
 void plan_contacts(const Case& c, const State& s, RunPlan& plan) {
   plan.materials = plan_materials(c, s.particles.material_names);
   plan.restitution = c.contact.restitution;
+  plan.law = c.contact.law;
   const auto n = plan.materials.size();
   plan.pairs.assign(n, std::vector<PairContact>(n));
   for (std::size_t a = 0; a < n; ++a)

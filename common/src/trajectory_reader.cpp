@@ -12,20 +12,10 @@
 #include "dembench/series_checks.hpp"
 #include "dembench/trajectory.hpp"
 #include "hdf5_util.hpp"
+#include "trajectory_reader_impl.hpp"
 
 namespace dembench {
 
-struct TrajectoryReader::Impl {
-  std::filesystem::path path;
-  h5::Where where;
-  h5::Handle file;
-  TrajectoryHeader header;
-  Box box;
-  ParticleTable particles;
-  std::size_t frames = 0;
-  std::vector<long long> offsets;
-  std::size_t wall_samples = 0;
-};
 
 namespace {
 
@@ -116,23 +106,7 @@ void read_header(hid_t root, const h5::Where& w, TrajectoryHeader& header) {
                                           "claims {}", digest, header.case_sha256));
 }
 
-// Values no engine writes: NaN or infinity anywhere, sizes that are not positive.
-void require_finite(const h5::Where& w, const char* dataset, const double* v, std::size_t count,
-                    const std::string& where_in) {
-  for (std::size_t k = 0; k < count; ++k)
-    if (!std::isfinite(v[k]))
-      w.fail(fmt::format("dataset '{}'", dataset),
-             fmt::format("holds {} at {}{}, not a finite number", v[k], where_in, k));
-}
-
-void require_finite(const h5::Where& w, const char* dataset, const Vec3List& v,
-                    const std::string& where_in) {
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (!v[k].allFinite())
-      w.fail(fmt::format("dataset '{}'", dataset),
-             fmt::format("holds a non-finite value at {}{}", where_in, k));
-}
-
+// Sizes that are not positive (NaN and infinity included).
 void require_positive(const h5::Where& w, const char* dataset, const std::vector<double>& v) {
   if (const auto i = first_not_positive(v))
     w.fail(fmt::format("dataset '{}'", dataset),
@@ -288,70 +262,6 @@ std::vector<double> TrajectoryReader::frame_times() const {
   h5::read_rows(impl_->file.get(), "frames/time", H5T_NATIVE_DOUBLE, t.data(), 0, t.size(),
                 impl_->where);
   return t;
-}
-
-Frame TrajectoryReader::frame(std::size_t i) const {
-  const auto& m = *impl_;
-  if (i >= m.frames)
-    throw SchemaError(fmt::format("{}: frame {} requested, the file has {}.", m.path.string(), i, m.frames));
-  Frame f;
-  const auto n = m.particles.size();
-  f.position.resize(n);
-  f.velocity.resize(n);
-  f.angular_velocity.resize(n);
-  h5::read_rows(m.file.get(), "frames/time", H5T_NATIVE_DOUBLE, &f.time, i, 1, m.where);
-  h5::read_rows(m.file.get(), "frames/position", H5T_NATIVE_DOUBLE, f.position.data(), i, 1, m.where);
-  h5::read_rows(m.file.get(), "frames/velocity", H5T_NATIVE_DOUBLE, f.velocity.data(), i, 1, m.where);
-  h5::read_rows(m.file.get(), "frames/angular_velocity", H5T_NATIVE_DOUBLE,
-                f.angular_velocity.data(), i, 1, m.where);
-  const std::string at = fmt::format("frame {}, particle ", i);
-  require_finite(m.where, "/frames/position", f.position, at);
-  require_finite(m.where, "/frames/velocity", f.velocity, at);
-  require_finite(m.where, "/frames/angular_velocity", f.angular_velocity, at);
-  return f;
-}
-
-ContactList TrajectoryReader::contacts(std::size_t i) const {
-  const auto& m = *impl_;
-  if (i >= m.frames)
-    throw SchemaError(fmt::format("{}: contacts of frame {} requested, the file has {} frames.", m.path.string(), i, m.frames));
-  const auto first = static_cast<hsize_t>(m.offsets[i]);
-  const auto count = static_cast<hsize_t>(m.offsets[i + 1] - m.offsets[i]);
-  ContactList c;
-  c.pair.resize(count);
-  c.overlap.resize(count);
-  c.force_normal.resize(count);
-  c.force_tangential.resize(count);
-  h5::read_rows(m.file.get(), "contacts/pair", H5T_NATIVE_INT64, c.pair.data(), first, count, m.where);
-  h5::read_rows(m.file.get(), "contacts/overlap", H5T_NATIVE_DOUBLE, c.overlap.data(), first, count, m.where);
-  h5::read_rows(m.file.get(), "contacts/force_normal", H5T_NATIVE_DOUBLE, c.force_normal.data(), first, count, m.where);
-  h5::read_rows(m.file.get(), "contacts/force_tangential", H5T_NATIVE_DOUBLE, c.force_tangential.data(), first, count, m.where);
-  const auto n = static_cast<std::int64_t>(m.particles.size());
-  for (const auto& pr : c.pair)
-    if (pr[0] < 0 || pr[0] >= n || pr[1] < 0 || pr[1] >= n)
-      m.where.fail("dataset '/contacts/pair'", fmt::format("names a particle index outside 0..{}", n - 1));
-  const std::string at = fmt::format("frame {}, contact ", i);
-  require_finite(m.where, "/contacts/overlap", c.overlap.data(), count, at);
-  require_finite(m.where, "/contacts/force_normal", c.force_normal, at);
-  require_finite(m.where, "/contacts/force_tangential", c.force_tangential, at);
-  return c;
-}
-
-std::vector<WallSample> TrajectoryReader::walls() const {
-  const auto& m = *impl_;
-  const auto t = m.wall_samples;
-  std::vector<double> time(t);
-  Vec3List top(t), topf(t), botf(t);
-  h5::read_rows(m.file.get(), "walls/time", H5T_NATIVE_DOUBLE, time.data(), 0, t, m.where);
-  h5::read_rows(m.file.get(), "walls/top_position", H5T_NATIVE_DOUBLE, top.data(), 0, t, m.where);
-  h5::read_rows(m.file.get(), "walls/top_force", H5T_NATIVE_DOUBLE, topf.data(), 0, t, m.where);
-  h5::read_rows(m.file.get(), "walls/bottom_force", H5T_NATIVE_DOUBLE, botf.data(), 0, t, m.where);
-  require_finite(m.where, "/walls/top_position", top, "sample ");
-  require_finite(m.where, "/walls/top_force", topf, "sample ");
-  require_finite(m.where, "/walls/bottom_force", botf, "sample ");
-  std::vector<WallSample> out(t);
-  for (std::size_t i = 0; i < t; ++i) out[i] = WallSample{time[i], top[i], topf[i], botf[i]};
-  return out;
 }
 
 Timing TrajectoryReader::timing() const {

@@ -1,6 +1,7 @@
 // Writer of the common trajectory (docs/trajectory_schema.md). Frames are
 // appended as they come so an engine never holds a whole run in memory; the
-// file only gets its final name in close(), so a killed run leaves NAME.PID-N.partial.
+// file only gets its final name in close(), so a killed run leaves NAME.PID-N.partial;
+// the XDMF sidecar (trajectory_xdmf.cpp) follows the final name.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -11,6 +12,7 @@
 #include "dembench/error.hpp"
 #include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
+#include "dembench/trajectory_xdmf.hpp"
 #include "hdf5_util.hpp"
 
 namespace dembench {
@@ -150,6 +152,7 @@ struct TrajectoryWriter::Impl {
   h5::Handle offset, pair, overlap, fnormal, ftangential;
   h5::Handle wtime, wtop, wtopf, wbotf;
   std::size_t n = 0;
+  std::vector<double> frame_times;  // for the XDMF sidecar, written at close
   long long contact_total = 0;
   Timing timing;
   bool closed = false;
@@ -194,6 +197,7 @@ void TrajectoryWriter::append_frame(const Frame& frame, const ContactList* conta
   check_frame_shape(frame, m.n, m.final_path.string());
   const auto& w = m.where;
   h5::append_rows(m.time.get(), H5T_NATIVE_DOUBLE, &frame.time, 1, w, "/frames/time");
+  m.frame_times.push_back(frame.time);
   h5::append_rows(m.position.get(), H5T_NATIVE_DOUBLE, frame.position.data(), 1, w,
                   "/frames/position");
   h5::append_rows(m.velocity.get(), H5T_NATIVE_DOUBLE, frame.velocity.data(), 1, w,
@@ -258,6 +262,9 @@ void TrajectoryWriter::close() {
   m.file.reset();
   commit_partial_file(m.partial_path, m.final_path);
   m.closed = true;
+  // After the .h5 is in place, so a sidecar never points at a missing file.
+  write_text_file_atomically(xdmf_sidecar_path(m.final_path),
+                             trajectory_xdmf(m.final_path.filename().string(), m.n, m.frame_times));
 }
 
 void write_trajectory(const std::filesystem::path& path, const Trajectory& t) {

@@ -16,7 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
+#include "force_law_yade.hpp"
 #include "force_stages.hpp"
 #include "rdem/contact_law.hpp"
 #include "rdem/error.hpp"
@@ -97,12 +99,13 @@ template <bool UpdateHistory, bool Record>
 
 // [begin, end) starts on a multiple of 64, so each block owns whole words
 // of the touching bits and threads never share one. Returns the blow-up flag.
-template <bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory>
 [[gnu::always_inline]] inline int pass_blocks(const PassData& d, std::uint64_t* touching,
                                               const LawConstants& lc, std::int64_t begin,
                                               std::int64_t end, const std::int32_t* input_of_slot,
                                               std::vector<ContactRecord>* records) {
   ContactBlock b;
+  [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   int bad = 0;
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
@@ -114,8 +117,15 @@ template <bool Record, bool UpdateHistory>
       // the rest of its group, so those lanes are finite and flag nothing new.
       for (int l = m; l < ((m + 3) & ~3); ++l) b.at[l] = b.at[m - 1];
       force::gather(d, k0, m, b);
-      bad |= contact_law_block<UpdateHistory, Record>(b, (m + 3) & ~3, lc);
+      const int lanes = (m + 3) & ~3;
+      if constexpr (Yade) {
+        force::gather_normals(d, k0, lanes, b, prev);
+        bad |= force::yade_law_block<UpdateHistory, Record>(b, prev, lanes, lc.dt, lc.blow);
+      } else {
+        bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
+      }
       force::scatter<UpdateHistory>(d, k0, m, b);
+      if constexpr (Yade && UpdateHistory) force::scatter_normals(d, k0, m, b);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
     if constexpr (Record) {
@@ -141,11 +151,11 @@ template <bool Record, bool UpdateHistory>
 // made at run time, so the build still runs on any AVX2 machine. A build
 // without FMA would contract differently in the two copies, so it has one.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
-template <bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
     std::int64_t end, const std::int32_t* input_of_slot, std::vector<ContactRecord>* records) {
-  return pass_blocks<Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
 }
 
 bool cpu_has_avx512() {
@@ -159,11 +169,11 @@ bool cpu_has_avx512() {
 #define RDEM_WIDE_PASS 0
 #endif
 
-template <bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory>
 int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
                        std::int64_t begin, std::int64_t end, const std::int32_t* input_of_slot,
                        std::vector<ContactRecord>* records) {
-  return pass_blocks<Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
 }
 
 }  // namespace
@@ -181,36 +191,45 @@ bool Simulation::wide_vectors_available() {
 #endif
 }
 
-template <bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory>
 void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
                              std::vector<ContactRecord>* records, int* bad) {
-  const PassData d{pos_.data(),        mot_.data(),          mat_.data(),
-                   pair_coef_.data(),  pair_mu_.data(),      static_cast<std::size_t>(nmat_),
-                   list_.entries.data(), list_.shear.data(), loads,
-                   detail::Periodic(cfg_)};
+  const PassData d{pos_.data(),          mot_.data(),        mat_.data(),
+                   pair_coef_.data(),    pair_mu_.data(),    static_cast<std::size_t>(nmat_),
+                   list_.entries.data(), list_.shear.data(), list_.normal_prev.data(),
+                   loads,                detail::Periodic(cfg_)};
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
-    *bad |= pass_blocks_wide<Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
     return;
   }
 #endif
-  *bad |= pass_blocks_narrow<Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
                        std::vector<ContactRecord>* records, int* bad) {
+  if (cfg_.law == ContactLaw::yade)
+    pairs_of_law<true>(begin, end, loads, update_history, records, bad);
+  else
+    pairs_of_law<false>(begin, end, loads, update_history, records, bad);
+}
+
+template <bool Yade>
+void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, Load* loads,
+                              bool update_history, std::vector<ContactRecord>* records, int* bad) {
   if (records) {
     if (update_history)
-      force_pairs<true, true>(begin, end, loads, records, bad);
+      force_pairs<Yade, true, true>(begin, end, loads, records, bad);
     else
-      force_pairs<true, false>(begin, end, loads, records, bad);
+      force_pairs<Yade, true, false>(begin, end, loads, records, bad);
   } else if (update_history) {
-    force_pairs<false, true>(begin, end, loads, nullptr, bad);
+    force_pairs<Yade, false, true>(begin, end, loads, nullptr, bad);
   } else {
-    force_pairs<false, false>(begin, end, loads, nullptr, bad);
+    force_pairs<Yade, false, false>(begin, end, loads, nullptr, bad);
   }
 }
 

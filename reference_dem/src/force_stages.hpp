@@ -54,6 +54,7 @@ struct PassData {
   std::size_t nmat;
   const NeighborEntry* __restrict ent;
   ShearSpring* __restrict shear;
+  ShearSpring* __restrict normal_prev;  // YADE's law only: each contact's last n
   Load* __restrict loads;
   detail::Periodic box;
 };

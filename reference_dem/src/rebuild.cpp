@@ -62,7 +62,9 @@ void Simulation::rebuild() {
   struct Carried {
     std::int32_t a, b;
     std::array<double, 3> s;
+    ShearSpring n;  // the last normal, where the law keeps it
   };
+  const bool normals = cfg_.law == ContactLaw::yade;
   std::vector<Carried> carried;
   if (list_.offset.size() == pos_.size() + 1) {
     carried.reserve(list_.entries.size());
@@ -70,7 +72,8 @@ void Simulation::rebuild() {
       if (!list_.in_contact(k)) continue;
       const NeighborEntry& e = list_.entries[k];
       carried.push_back({input_of_slot_[static_cast<std::size_t>(e.i)],
-                         input_of_slot_[static_cast<std::size_t>(e.j)], list_.history(k)});
+                         input_of_slot_[static_cast<std::size_t>(e.j)], list_.history(k),
+                         normals ? list_.normal_prev[k] : ShearSpring{}});
     }
   }
   const double cell = 2.0 * rmax_ + cfg_.skin;
@@ -81,6 +84,7 @@ void Simulation::rebuild() {
     list_.offset.assign(1, 0);
     list_.entries.clear();
     list_.shear.clear();
+    list_.normal_prev.clear();
     list_.touching.assign(1, 0);
     drift_bound_ = 0.0;
     ++rebuilds_;
@@ -92,13 +96,17 @@ void Simulation::rebuild() {
     grid_.follow_sort();
   }
   build_neighbor_list(view(), dom, grid_, cfg_.skin, list_);
+  list_.normal_prev.assign(normals ? list_.entries.size() : 0, ShearSpring{});
   for (const auto& c : carried) {
     double sign = 1.0;
     const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
                                       slot_of_input_[static_cast<std::size_t>(c.b)], sign);
-    // History is the row particle's displacement relative to the other.
-    if (k >= 0)
-      list_.set_history(static_cast<std::size_t>(k), {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
+    if (k < 0) continue;
+    // History is the row particle's relative to the other's, and so is the
+    // normal (from the other towards it): both change sign with the row.
+    const auto slot = static_cast<std::size_t>(k);
+    list_.set_history(slot, {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
+    if (normals) list_.normal_prev[slot] = ShearSpring{sign * c.n.x, sign * c.n.y, sign * c.n.z, 0.0};
   }
   drift_bound_ = 0.0;
   ++rebuilds_;

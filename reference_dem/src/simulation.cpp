@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rdem/contact_law.hpp"
+#include "rdem/contact_law_yade.hpp"
 #include "rdem/error.hpp"
 #include "simulation_internal.hpp"
 
@@ -100,7 +101,9 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
   }
   pair_coef_.resize(nm * nm);
   for (std::size_t k = 0; k < nm * nm; ++k)
-    pair_coef_[k] = law::hertz_coefficients(pair_yeff_[k], pair_geff_[k], beta_);
+    pair_coef_[k] = cfg_.law == ContactLaw::yade
+                        ? yade_law::coefficients(pair_yeff_[k], pair_geff_[k], cfg_.restitution)
+                        : law::hertz_coefficients(pair_yeff_[k], pair_geff_[k], beta_);
   refresh_derived_arrays();
   set_top_wall(cfg_.top_mode, cfg_.top_vx);
   cfg_.threads = std::clamp(cfg_.threads, 1, 256);

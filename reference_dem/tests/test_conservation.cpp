@@ -49,8 +49,9 @@ std::vector<ParticleInit> dense_block(bool walls, std::uint64_t seed) {
   return out;
 }
 
-Config periodic_config(double e, double mu) {
+Config periodic_config(double e, double mu, ContactLaw law = ContactLaw::liggghts) {
   Config c;
+  c.law = law;
   c.lx = kLx;
   c.lz = kLz;
   Material m{kE, 0.3, mu};
@@ -150,6 +151,43 @@ TEST(Conservation, WideVectorsGiveTheSameNumbers) {
     return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
   };
   EXPECT_EQ(run(true), run(false));
+}
+
+// The same guarantees under YADE's law: e = 1 and mu = 0 leave its normal
+// force conservative (no damping, so no clamp), and its pass has the same
+// reproducibility.
+TEST(Conservation, YadeLawConservesEnergyAndMomentumAndRepeats) {
+  {
+    Simulation sim(periodic_config(1.0, 0.0, ContactLaw::yade), dense_block(true, 4));
+    sim.setup();
+    const double e0 = total_energy(sim);
+    for (int k = 0; k < 5000; ++k) sim.step();
+    EXPECT_NEAR(total_energy(sim), e0, 2e-3 * e0);
+  }
+  {
+    Config c = periodic_config(0.7, 0.5, ContactLaw::yade);
+    c.threads = 2;
+    Simulation sim(c, dense_block(false, 5));
+    sim.setup();
+    const auto p0 = sim.momentum();
+    double scale = 0.0;
+    for (std::size_t i = 0; i < sim.size(); ++i) scale += sim.mass(i);
+    for (int k = 0; k < 1500; ++k) sim.step();
+    const auto p1 = sim.momentum();
+    for (std::size_t q = 0; q < 3; ++q) EXPECT_NEAR(p1[q], p0[q], 1e-12 * scale);
+  }
+  auto run = [](bool wide) {
+    Config c = periodic_config(0.7, 0.5, ContactLaw::yade);
+    c.wide_vectors = wide;
+    Simulation sim(c, dense_block(true, 7));
+    sim.setup();
+    for (int k = 0; k < 2000; ++k) sim.step(k % 100 == 0);
+    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities());
+  };
+  EXPECT_EQ(run(false), run(false));
+  if (Simulation::wide_vectors_available()) {
+    EXPECT_EQ(run(true), run(false));
+  }
 }
 
 }  // namespace

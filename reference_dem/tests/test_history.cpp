@@ -17,8 +17,10 @@ struct Resting {
 };
 
 // A sphere resting under gravity on a large frozen sphere centred at x0.
-Resting sphere_on_sphere(double x0, double vx, bool periodic) {
+Resting sphere_on_sphere(double x0, double vx, bool periodic,
+                         ContactLaw law = ContactLaw::liggghts) {
   Resting s;
+  s.cfg.law = law;
   Material m = glass();
   m.youngs = 1e8;
   m.friction = kMu;
@@ -84,9 +86,10 @@ struct Final {
   std::array<double, 3> v, w, shear;
 };
 
-Final run_stuck(double x0, bool periodic, bool rebuild_every_step, int steps) {
+Final run_stuck(double x0, bool periodic, bool rebuild_every_step, int steps,
+                ContactLaw law = ContactLaw::liggghts) {
   // A small push: the contact sticks and the tangential spring oscillates.
-  Resting s = sphere_on_sphere(x0, -2e-4, periodic);
+  Resting s = sphere_on_sphere(x0, -2e-4, periodic, law);
   Simulation sim(s.cfg, s.p);
   sim.setup();
   double max_shear = 0.0;
@@ -121,6 +124,17 @@ TEST(ShearHistory, SurvivesAPeriodicCrossing) {
   const Final edge = run_stuck(0.0, true, true, 3000);
   EXPECT_NE(middle.shear[0], 0.0);
   expect_same(middle, edge, 1e-6);
+}
+
+// YADE's law keeps a force and the last normal instead of a displacement;
+// both must cross rebuilds, reorderings and the periodic seam as unchanged.
+TEST(ShearHistory, YadeLawHistorySurvivesRebuildsAndAPeriodicCrossing) {
+  const Final plain = run_stuck(0.25, false, false, 3000, ContactLaw::yade);
+  const Final rebuilt = run_stuck(0.25, false, true, 3000, ContactLaw::yade);
+  EXPECT_NE(plain.shear[0], 0.0);
+  expect_same(plain, rebuilt, 1e-12);
+  const Final edge = run_stuck(0.0, true, true, 3000, ContactLaw::yade);
+  expect_same(rebuilt, edge, 1e-6);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The extractor (docs/design.md, "Observables"): reads only the in-memory
-// common trajectory. The per-frame series, the wall series, run health and
+// The extractor (docs/design.md, "Observables"): reads only the common
+// trajectory, in memory or streamed from its file (extract_stream.cpp),
+// through one code path. The per-frame series, the wall series, run health and
 // the segregation velocity live in extract_*.cpp; this file validates the
 // input, finds the steady window and turns the series into measurements.
 #include <algorithm>
@@ -166,6 +167,19 @@ double mean_over(const std::vector<std::size_t>& idx, const std::vector<double>&
   return idx.empty() ? kNaN : s / static_cast<double>(idx.size());
 }
 
+// The trajectory's own frames, all in memory already.
+class MemoryFrames final : public FrameSource {
+ public:
+  explicit MemoryFrames(const Trajectory& t) : t_(t) {}
+  [[nodiscard]] std::size_t size() const override { return t_.frames.size(); }
+  [[nodiscard]] double time(std::size_t i) const override { return t_.frames[i].time; }
+  const Frame& frame(std::size_t i) override { return t_.frames[i]; }
+  const ContactList& contacts(std::size_t i) override { return t_.contacts[i]; }
+
+ private:
+  const Trajectory& t_;
+};
+
 // Fills what the case did not say from the trajectory itself.
 void complete_run_info(const Trajectory& t, const Groups& g, RunInfo& r) {
   r.n_total = static_cast<long long>(t.particles.size());
@@ -213,6 +227,23 @@ void validate_options(const ExtractOptions& o) {
 Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptions& opt) {
   const std::string label = info.source.empty() ? std::string("the trajectory") : info.source;
   validate_input(t, label, opt);
+  // A run written without contacts may still carry one empty list per
+  // frame; that means "not recorded", not z = 0.
+  const bool have_contacts = std::any_of(t.contacts.begin(), t.contacts.end(),
+                                         [](const ContactList& c) { return c.size() > 0; });
+  if (have_contacts && t.contacts.size() != t.frames.size())
+    throw SchemaError(fmt::format("{}: {} contact lists for {} frames.", label, t.contacts.size(),
+                                  t.frames.size()));
+  MemoryFrames frames(t);
+  return extract_frames(t, frames, info, opt, have_contacts);
+}
+
+namespace detail {
+
+Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunInfo& info,
+                           const ExtractOptions& opt, bool have_contacts) {
+  const std::string label = info.source.empty() ? std::string("the trajectory") : info.source;
+  if (frames.size() == 0) throw Error(fmt::format("{} has no frames: nothing to extract.", label));
   Observables o;
   o.run = info;
   const Groups g = group_particles(t.particles);
@@ -227,14 +258,8 @@ Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptio
   if (!(o.run.lx > 0.0 && o.run.lz > 0.0))
     throw Error(fmt::format("{}: the box size Lx, Lz is not positive.", label));
   const double area = o.run.lx * o.run.lz;
-  // A run written without contacts may still carry one empty list per
-  // frame; that means "not recorded", not z = 0.
-  const bool have_contacts = std::any_of(t.contacts.begin(), t.contacts.end(),
-                                         [](const ContactList& c) { return c.size() > 0; });
-  if (have_contacts && t.contacts.size() != t.frames.size())
-    throw SchemaError(fmt::format("{}: {} contact lists for {} frames.", label, t.contacts.size(),
-                                  t.frames.size()));
-  const FrameContext ctx{t, o.run, opt, g, label, o.run.diameter, o.run.lx, o.run.lz, have_contacts};
+  const FrameContext ctx{t, frames, o.run, opt, g, label, o.run.diameter, o.run.lx, o.run.lz,
+                         have_contacts};
 
   SteadyWindow& win = o.window;
   win.stage_start = opt.t_start ? *opt.t_start : info.preshear_time;
@@ -260,5 +285,7 @@ Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptio
   o.health = judge_health(o, fs, ws, gravitational_load(t, g, o.run) / area, opt);
   return o;
 }
+
+}  // namespace detail
 
 }  // namespace dembench::validation

@@ -99,11 +99,10 @@ double local_slope(const FrameContext& c, const Frame& f, const Region& r, const
 
 // Also returns, through max_overlap, the frame's largest overlap (m): the
 // report states it, since a soft law is trusted only while overlaps stay small.
-double coordination(const FrameContext& c, std::size_t fi, const Region& r,
+double coordination(const FrameContext& c, std::size_t fi, const Frame& f, const Region& r,
                     std::vector<int>& contacts_of, double& max_overlap) {
   const std::size_t n = c.t.particles.size();
-  const ContactList& cl = c.t.contacts[fi];
-  const Frame& f = c.t.frames[fi];
+  const ContactList& cl = c.frames.contacts(fi);
   std::fill(contacts_of.begin(), contacts_of.end(), 0);
   for (std::size_t k = 0; k < cl.size(); ++k) {
     if (!(cl.overlap[k] > 0.0)) continue;
@@ -167,6 +166,11 @@ void FrameSeries::erase_front(std::size_t count) {
   const auto trim = [count](auto& v) {
     if (!v.empty()) v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(count, v.size())));
   };
+  // The intruders' heights are stored frame after frame, so many per frame.
+  const std::size_t per_frame = frame.empty() ? 0 : intruder_y.size() / frame.size();
+  intruder_y.erase(intruder_y.begin(),
+                   intruder_y.begin() + static_cast<std::ptrdiff_t>(
+                                            std::min(count * per_frame, intruder_y.size())));
   trim(frame);
   for (auto* v : {&time, &bottom, &top, &shear_rate, &shear_rate_local, &phi, &z,
                   &intruder_clearance, &max_overlap})
@@ -188,13 +192,15 @@ FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) 
   std::vector<double> ys(n);
   std::vector<int> contacts_of(n, 0);
   win.end_reason = "end of trajectory";
-  for (std::size_t fi = 0; fi < t.frames.size(); ++fi) {
-    const Frame& f = t.frames[fi];
-    if (f.time < from) continue;
-    if (c.opt.t_end && f.time > *c.opt.t_end) {
+  for (std::size_t fi = 0; fi < c.frames.size(); ++fi) {
+    // Frames before the window are not read at all.
+    const double time = c.frames.time(fi);
+    if (time < from) continue;
+    if (c.opt.t_end && time > *c.opt.t_end) {
       win.end_reason = "requested";
       break;
     }
+    const Frame& f = c.frames.frame(fi);
     const double bottom = surface(f, c.groups.bottom, rad, 1.0);  // extract() requires the wall
     const double top = c.groups.top.empty() ? top_from_walls(t, f.time) : surface(f, c.groups.top, rad, -1.0);
     double clearance = kNaN;
@@ -214,6 +220,7 @@ FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) 
     fs.top.push_back(top);
     fs.shear_rate.push_back(profile_slope(bins, 0, r.bins));
     fs.intruder_clearance.push_back(clearance);
+    for (auto i : c.groups.intruder) fs.intruder_y.push_back(f.position[i].y());
     if (c.info.full_gravity && !c.groups.intruder.empty())
       fs.shear_rate_local.push_back(local_slope(c, f, r, bins));
     // Every sphere (walls' fins included where they reach in): the slab
@@ -222,7 +229,7 @@ FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) 
     fs.phi.push_back(slab_packing_fraction(ys, rad, r.a, r.b, c.lx, c.lz));
     if (c.have_contacts) {
       double overlap = 0.0;
-      fs.z.push_back(coordination(c, fi, r, contacts_of, overlap));
+      fs.z.push_back(coordination(c, fi, f, r, contacts_of, overlap));
       fs.max_overlap.push_back(overlap / c.d);
     }
   }

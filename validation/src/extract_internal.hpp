@@ -15,18 +15,37 @@ struct Groups {
 };
 Groups group_particles(const ParticleTable& p);
 
+// Where the per-frame pass gets its frames: the in-memory trajectory, or a
+// file read a few frames at a time (extract_stream.cpp), so that memory does
+// not grow with the trajectory's length. Frames are asked for in increasing
+// order; a frame holds until the next frame() call, a contact list until
+// the next contacts() call.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  [[nodiscard]] virtual std::size_t size() const = 0;
+  [[nodiscard]] virtual double time(std::size_t i) const = 0;
+  virtual const Frame& frame(std::size_t i) = 0;
+  virtual const ContactList& contacts(std::size_t i) = 0;
+};
+
 // One value per production frame, all of the same length as `time`.
 struct FrameSeries {
-  std::vector<std::size_t> frame;      // index into Trajectory::frames
+  std::vector<std::size_t> frame;      // index into the frame source
   std::vector<double> time, bottom, top;  // wall surfaces, m
   std::vector<double> shear_rate, shear_rate_local, phi, z, intruder_clearance;
   std::vector<double> max_overlap;      // largest contact overlap of the frame, in d
+  // Each intruder's height (Groups::intruder order), frame after frame: all
+  // that the segregation velocity needs of the frames once they are gone.
+  std::vector<double> intruder_y;
   void erase_front(std::size_t count);
   [[nodiscard]] std::vector<double> gap() const;  // top - bottom per frame, m
 };
 
 struct FrameContext {
+  // Particles, box, walls and timing; its frames may be empty (streamed).
   const Trajectory& t;
+  FrameSource& frames;
   const RunInfo& info;
   const ExtractOptions& opt;
   const Groups& groups;
@@ -61,6 +80,11 @@ Drift relative_drift(const std::vector<double>& t, const std::vector<double>& y)
 // The gravitational force on every free particle (N, along -y) during
 // production: what the bottom wall carries besides the load.
 double gravitational_load(const Trajectory& t, const Groups& g, const RunInfo& info);
+
+// The extractor once its input is checked: all it needs of `t` but the
+// frames and contacts, which come from `frames`.
+Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunInfo& info,
+                           const ExtractOptions& opt, bool have_contacts);
 
 RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSeries& ws,
                        double weight_per_area, const ExtractOptions& opt);

@@ -22,11 +22,11 @@ std::vector<Track> scaled_tracks(const FrameContext& c, const FrameSeries& fs) {
   const double gap = mean_of(fs.gap());
   const double exclusion = c.opt.wall_exclusion_d * c.d;
   std::vector<Track> tracks(c.groups.intruder.size());
+  const std::size_t ni = c.groups.intruder.size();
   for (std::size_t k = 0; k < fs.time.size(); ++k) {
-    const Frame& f = c.t.frames[fs.frame[k]];
     const double yb = fs.bottom[k], yt = fs.top[k];
-    for (std::size_t j = 0; j < c.groups.intruder.size(); ++j) {
-      const double y = f.position[c.groups.intruder[j]].y();
+    for (std::size_t j = 0; j < ni; ++j) {
+      const double y = fs.intruder_y[k * ni + j];
       if (y < yb + exclusion || y > yt - exclusion) continue;
       tracks[j].t.push_back(fs.time[k]);
       tracks[j].s.push_back((y - yb) / (yt - yb) * gap);

@@ -92,6 +92,8 @@ json to_json(const Observables& o) {
   j["engine_version"] = r.engine_version;
   j["case_name"] = r.case_name;
   j["case_sha256"] = r.case_sha256;
+  j["contact_law"] = r.contact_law;
+  j["conditions_sha256"] = r.conditions_sha256;
   j["source"] = r.source;
   j["run"] = {{"diameter", num(r.diameter)},
               {"rho_light", num(r.rho_light)},
@@ -152,6 +154,8 @@ Observables observables_from_json(const json& j, const std::string& label) {
   r.engine_version = get_str(j, "engine_version");
   r.case_name = get_str(j, "case_name");
   r.case_sha256 = get_str(j, "case_sha256");
+  r.contact_law = get_str(j, "contact_law");
+  r.conditions_sha256 = get_str(j, "conditions_sha256");
   r.source = get_str(j, "source");
   const json run = j.value("run", json::object());
   r.diameter = get_num(run, "diameter");

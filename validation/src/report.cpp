@@ -7,7 +7,9 @@
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <utility>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -15,6 +17,7 @@
 #include "dembench/error.hpp"
 #include "dembench/output_file.hpp"
 #include "dembench/validation/criteria.hpp"
+#include "dembench/validation/law_decomposition.hpp"
 #include "dembench/validation/rigidity.hpp"
 #include "report_parts.hpp"
 
@@ -86,25 +89,41 @@ td.pass{background:#c8efc8}td.fail{background:#f4c0c0}td.inconclusive{background
 .fig img{width:640px;border:1px solid #ccc}
 .fig.wide{max-width:1320px}.fig.wide img{width:1300px}
 .note{color:#666}.kv{font-size:0.85em}
+table.matrix td{white-space:nowrap}table.matrix td small{color:#444}
+details.engine{margin:0.3em 0}details.engine>summary{cursor:pointer;padding:2px 0}
+.run{margin:0.4em 0 0.8em 0}.run img.pic{margin:2px;border:1px solid #ccc;vertical-align:top}
 pre{background:#f6f6f6;padding:0.5em;font-size:0.8em;overflow:auto}
 </style></head><body>
 )";
 
-// Self-check for headless browsers (tests/test_report.cpp): records each
-// figure's decoded width and its fraction of non-white pixels on the img
-// element, so `chromium --dump-dom` shows whether every figure rendered.
+// Self-check for headless browsers (tests/test_report.cpp): records every
+// image's decoded width (and each figure's fraction of non-white pixels) on
+// its img element, how many images decoded, and where the claims matrix
+// starts, so `chromium --dump-dom` shows whether the page rendered.
 constexpr const char* kPageTail = R"(<script>
 (function () {
+  function inked(img) {
+    var c = document.createElement('canvas');
+    c.width = img.naturalWidth; c.height = img.naturalHeight;
+    var x = c.getContext('2d'); x.drawImage(img, 0, 0);
+    var d = x.getImageData(0, 0, c.width || 1, c.height || 1).data, n = 0;
+    for (var i = 0; i < d.length; i += 4) if (d[i] < 240 || d[i + 1] < 240 || d[i + 2] < 240) n++;
+    return (n / Math.max(1, d.length / 4)).toFixed(4);
+  }
   function check() {
-    document.querySelectorAll('.fig img').forEach(function (img) {
-      var c = document.createElement('canvas');
-      c.width = img.naturalWidth; c.height = img.naturalHeight;
-      var x = c.getContext('2d'); x.drawImage(img, 0, 0);
-      var d = x.getImageData(0, 0, c.width || 1, c.height || 1).data, n = 0;
-      for (var i = 0; i < d.length; i += 4) if (d[i] < 240 || d[i + 1] < 240 || d[i + 2] < 240) n++;
+    var all = document.querySelectorAll('img'), loaded = 0;
+    all.forEach(function (img) {
       img.setAttribute('data-width', img.naturalWidth);
-      img.setAttribute('data-inked', (n / Math.max(1, d.length / 4)).toFixed(4));
+      if (img.complete && img.naturalWidth > 0) loaded++;
     });
+    document.querySelectorAll('.fig img').forEach(function (img) {
+      img.setAttribute('data-inked', inked(img));
+    });
+    var m = document.getElementById('claims-matrix');
+    if (m) document.body.setAttribute('data-matrix-top',
+                                      Math.round(m.getBoundingClientRect().top + window.scrollY));
+    document.body.setAttribute('data-images', all.length);
+    document.body.setAttribute('data-images-loaded', loaded);
     document.body.setAttribute('data-figures-checked', 'yes');
   }
   if (document.readyState === 'complete') check(); else window.addEventListener('load', check);
@@ -113,29 +132,78 @@ constexpr const char* kPageTail = R"(<script>
 </body></html>
 )";
 
-// The totals, and how they were reached.
-std::string summary_html(const ReportOutcome& res) {
-  return fmt::format(
-      "<p><b>{} passed, {} failed, {} inconclusive</b>; {} of {} run(s) excluded as unhealthy or "
-      "not judged (<a href=\"#excluded-runs\">list</a>). {}</p>\n<p>{}</p>\n",
-      res.passed, res.failed, res.inconclusive, res.excluded, res.runs,
-      res.failed > 0 ? "Some of the paper's claims were not reproduced: see the failed rows (a "
-                       "finding, not an error of the suite)."
-                     : "",
-      html_escape(kVerdictRule));
+// The first screen: the totals in one line, the claims × engines matrix,
+// then how a verdict is reached.
+std::string first_screen_html(const ReportOutcome& res, const SuiteResult& suite) {
+  std::ostringstream h;
+  h << fmt::format(
+      "<p><b>{} passed, {} failed, {} inconclusive</b> over {} run(s); {} excluded as unhealthy "
+      "or not judged (<a href=\"#excluded-runs\">list</a>).{}</p>\n",
+      res.passed, res.failed, res.inconclusive, res.runs, res.excluded,
+      res.failed > 0 ? " Some of the paper's claims were not reproduced (a finding, not an "
+                       "error of the suite)."
+                     : "");
+  h << "<h2 id=claims>Which claims hold on which engine</h2>\n" << matrix_html(claim_matrix(suite));
+  h << "<p class=note>Green pass, red fail, amber inconclusive; each cell gives the value and "
+       "its 95 % interval; hover a cell for the criterion and the reason (for a claim checked "
+       "at each I of the paper: the first I with the cell's verdict, and how many pass). "
+    << html_escape(kVerdictRule) << "</p>\n";
+  return h.str();
 }
 
-std::string checks_html(const SuiteResult& suite) {
-  std::ostringstream h;
-  h << "<h2>Checks of the paper's claims, per engine</h2>\n";
-  for (const auto& ea : suite.engines) {
-    h << fmt::format("<h3>{} ({} healthy run(s) used, {} excluded)</h3>\n", html_escape(ea.engine),
-                     ea.runs.size(), ea.excluded.size());
-    std::vector<const CheckResult*> cs;
-    for (const auto& c : ea.checks) cs.push_back(&c);
-    h << check_rows(cs, false);
+// What the runs and the criteria are, found before any output is checked.
+struct Inputs {
+  std::vector<fs::path> files;  // one observables file per run
+  std::vector<Observables> runs;
+  fs::path criteria_path;
+  Criteria criteria;
+};
+
+Inputs read_inputs(const ReportOptions& opt) {
+  Inputs in;
+  in.files = find_observables(opt.dir);
+  if (in.files.empty())
+    throw Error(fmt::format("No observables under {} (looked for obs.json and *.obs.json, "
+                            "recursively); run 'dembench extract' first.",
+                            opt.dir.string()));
+  for (const auto& f : in.files) {
+    in.runs.push_back(read_observables(f));
+    if (in.runs.back().run.source.empty()) in.runs.back().run.source = f.string();
   }
-  return h.str();
+  in.criteria_path = opt.criteria.empty() ? default_criteria_path() : opt.criteria;
+  in.criteria = load_criteria(in.criteria_path);
+  return in;
+}
+
+fs::path with_suffix(fs::path p, const std::string& suffix) {
+  return p.replace_extension().concat(suffix);
+}
+
+// Checked before any figure is drawn, so nothing is lost and no time is
+// spent: no output is an input (a trajectory the pictures read included),
+// and no two outputs are one file.
+void check_outputs(ReportOutcome& res, const ReportOptions& opt, const Inputs& in,
+                   const std::vector<RunPicture>& pictures) {
+  res.html = opt.html.empty() ? opt.dir / "report.html" : opt.html;
+  res.markdown = opt.markdown.empty() ? fs::path(res.html).replace_extension(".md") : opt.markdown;
+  res.summary_markdown = opt.summary_markdown.empty() ? with_suffix(res.html, ".summary.md")
+                                                      : opt.summary_markdown;
+  res.summary_json = opt.summary_json.empty() ? with_suffix(res.html, ".summary.json") : opt.summary_json;
+  std::vector<fs::path> inputs = in.files;
+  inputs.push_back(in.criteria_path);
+  for (const auto& p : pictures)
+    if (!p.trajectory.empty()) inputs.push_back(p.trajectory);
+  const std::pair<const fs::path*, const char*> outs[] = {
+      {&res.html, "report -o"}, {&res.markdown, "report --markdown"},
+      {&res.summary_markdown, "the matrix summary (Markdown)"},
+      {&res.summary_json, "the matrix summary (JSON)"}};
+  for (std::size_t i = 0; i < std::size(outs); ++i) {
+    check_output_path(*outs[i].first, inputs, outs[i].second);
+    for (std::size_t k = 0; k < i; ++k)
+      if (fs::absolute(*outs[i].first).lexically_normal() == fs::absolute(*outs[k].first).lexically_normal())
+        throw Error(fmt::format("report: {} and {} are both {}; name two files.", outs[k].second,
+                                outs[i].second, outs[i].first->string()));
+  }
 }
 
 }  // namespace
@@ -161,83 +229,95 @@ std::vector<fs::path> find_bench_results(const fs::path& dir) {
   return out;
 }
 
+namespace {
+
+// The agreement's observables split into law and implementation effects,
+// where the runs hold reference_dem under another engine's law.
+LawDecompositionSection decomposition(const ReportOptions& opt, const Inputs& in) {
+  if (opt.reference_engine.empty()) return {};
+  return law_decomposition_section(
+      in.runs, {opt.reference_engine, opt.own_laws, in.criteria.at("agreement").string_list("observables")});
+}
+
+std::string page_html(const ReportOptions& opt, const Inputs& in, const ReportOutcome& res,
+                      const SuiteResult& suite, const RigidityAnalysis& rigidity,
+                      const std::vector<RunPicture>& pictures,
+                      const std::map<std::string, std::string>& figures,
+                      const std::string& figure_note) {
+  std::ostringstream h;
+  h << kPageHead << "<h1>dembench report</h1>\n" << first_screen_html(res, suite);
+  h << agreement_section(suite, in.criteria) << decomposition(opt, in).html;
+  h << "<h2 id=figures>Figures</h2>\n";
+  if (!figure_note.empty()) h << "<p class=note>" << html_escape(figure_note) << "</p>\n";
+  for (const auto& name : report_figures())
+    if (const auto it = figures.find(name); it != figures.end()) h << figure_html(name, it->second);
+  h << rigidity_html(rigidity, figures);
+  h << engine_details_html(suite, in.runs, pictures, figures, figure_note);
+  h << excluded_html(suite) << runs_table(in.runs);
+  h << "<h2>Per-step cost</h2>\n";
+  const auto bench = find_bench_results(opt.dir);
+  if (bench.empty()) h << "<p class=note>No bench.json under the report folder.</p>\n";
+  for (const auto& b : bench) h << bench_table(b);
+  h << fmt::format("<h2>Criteria</h2>\n<p class=note>Generated {} from {} run(s) under "
+                   "<code>{}</code>; criteria from <code>{}</code>.</p>\n",
+                   utc_now(), in.runs.size(), html_escape(opt.dir.string()),
+                   html_escape(in.criteria_path.string()));
+  h << "<pre>" << html_escape(read_file(in.criteria_path)) << "</pre>\n" << kPageTail;
+  return h.str();
+}
+
+}  // namespace
+
 ReportOutcome write_report(const ReportOptions& opt) {
   ReportOutcome res;
-  const auto files = find_observables(opt.dir);
-  if (files.empty())
-    throw Error(fmt::format("No observables under {} (looked for obs.json and *.obs.json, "
-                            "recursively); run 'dembench extract' first.",
-                            opt.dir.string()));
-  std::vector<Observables> runs;
-  for (const auto& f : files) {
-    runs.push_back(read_observables(f));
-    if (runs.back().run.source.empty()) runs.back().run.source = f.string();
-  }
-  res.runs = runs.size();
-  const fs::path crit_path = opt.criteria.empty() ? default_criteria_path() : opt.criteria;
-  const Criteria criteria = load_criteria(crit_path);
-  const SuiteResult suite = run_checks(runs, criteria);
+  const Inputs in = read_inputs(opt);
+  res.runs = in.runs.size();
+  // Located even without figures: an output must never be a trajectory either.
+  std::vector<RunPicture> pictures = locate_trajectories(in.runs, in.files);
+  check_outputs(res, opt, in, pictures);
+
+  const SuiteResult suite = run_checks(in.runs, in.criteria);
   // The per-κ verdicts are not counted: each claim is judged once per engine, on all its runs.
-  const RigidityAnalysis rigidity = analyse_rigidity(runs, criteria);
+  const RigidityAnalysis rigidity = analyse_rigidity(in.runs, in.criteria);
   for (const auto* c : suite.all_checks()) {
     if (c->status == CheckStatus::pass) ++res.passed;
     else if (c->status == CheckStatus::fail) ++res.failed;
     else ++res.inconclusive;
   }
   res.excluded = suite.excluded().size();
-  res.html = opt.html.empty() ? opt.dir / "report.html" : opt.html;
-  res.markdown = opt.markdown.empty() ? fs::path(res.html).replace_extension(".md") : opt.markdown;
-  // Checked before any figure is drawn, so nothing is lost and no time is spent.
-  std::vector<fs::path> inputs = files;
-  inputs.push_back(crit_path);
-  check_output_path(res.html, inputs, "report -o");
-  check_output_path(res.markdown, inputs, "report --markdown");
-  if (fs::absolute(res.html).lexically_normal() == fs::absolute(res.markdown).lexically_normal())
-    throw Error(fmt::format("report: the HTML page and the Markdown summary are both {}; name two files.",
-                            res.html.string()));
 
   std::map<std::string, std::string> figures;
   std::string figure_note;
-  if (opt.figures) figures = draw_figures(opt, series_json(runs, suite, rigidity));
-  else figure_note = "Figures were not requested (--no-figures).";
-  for (const auto& [k, v] : figures) res.figures.push_back(k);
+  if (opt.figures) {
+    read_run_pictures(in.runs, pictures);
+    nlohmann::json series = series_json(in.runs, suite, rigidity);
+    add_run_pictures(series, pictures);
+    figures = draw_figures(opt, series);
+  } else {
+    figure_note = "Figures were not requested (--no-figures).";
+  }
+  for (const auto& [k, v] : figures) {
+    if (k.starts_with("run-")) ++res.pictures;
+    else res.figures.push_back(k);
+  }
+  write_text_file_atomically(res.html, page_html(opt, in, res, suite, rigidity, pictures, figures, figure_note));
 
-  std::ostringstream h;
-  h << kPageHead << "<h1>dembench report</h1>\n";
-  h << fmt::format("<p>Generated {} from {} run(s) under <code>{}</code>; criteria from "
-                   "<code>{}</code>.</p>\n",
-                   utc_now(), runs.size(), html_escape(opt.dir.string()),
-                   html_escape(crit_path.string()));
-  h << summary_html(res) << checks_html(suite);
-  h << excluded_html(suite);
+  const std::string generated = utc_now();
+  const SummaryInput summary{res, suite, opt.dir, generated};
+  write_text_file_atomically(res.summary_markdown, summary_markdown(summary));
+  write_text_file_atomically(res.summary_json, summary_json(summary).dump(2) + "\n");
 
-  h << "<h2>Figures</h2>\n";
-  if (!figure_note.empty()) h << "<p class=note>" << html_escape(figure_note) << "</p>\n";
-  for (const auto& name : report_figures())
-    if (const auto it = figures.find(name); it != figures.end()) h << figure_html(name, it->second);
-
-  h << rigidity_html(rigidity, figures);
-  h << agreement_section(suite, criteria);
-  h << runs_table(runs);
-
-  h << "<h2>Per-step cost</h2>\n";
-  const auto bench = find_bench_results(opt.dir);
-  if (bench.empty()) h << "<p class=note>No bench.json under the report folder.</p>\n";
-  for (const auto& b : bench) h << bench_table(b);
-
-  h << "<h2>Criteria</h2>\n<pre>" << html_escape(read_file(crit_path)) << "</pre>\n";
-  h << kPageTail;
-  write_text_file_atomically(res.html, h.str());
-
-  // Markdown summary for CI logs.
+  // Markdown for CI logs: the matrix first, then every check.
   std::ostringstream md;
   md << "# dembench report\n\n"
      << fmt::format("{} run(s) from `{}`: **{} passed, {} failed, {} inconclusive**; {} run(s) "
                     "excluded. Full report: `{}`\n\n",
-                    runs.size(), opt.dir.string(), res.passed, res.failed, res.inconclusive,
+                    in.runs.size(), opt.dir.string(), res.passed, res.failed, res.inconclusive,
                     res.excluded, res.html.string())
+     << matrix_markdown(claim_matrix(suite)) << '\n'
      << kVerdictRule << "\n\n"
-     << checks_markdown(suite) << excluded_markdown(suite) << rigidity_markdown(rigidity);
+     << checks_markdown(suite) << decomposition(opt, in).markdown << excluded_markdown(suite)
+     << rigidity_markdown(rigidity);
   res.markdown_text = md.str();
   write_text_file_atomically(res.markdown, res.markdown_text);
   return res;

@@ -67,6 +67,15 @@ std::map<std::string, std::string> render_figures(const ReportOptions& opt,
                               png.string()));
     out[name] = base64_encode(read_file(png));
   }
+  // A run's picture that the script could not draw (it says why on stderr)
+  // costs that picture only: the page notes it.
+  if (series.contains("run_pictures"))
+    for (const auto& run : series.at("run_pictures"))
+      for (const char* kind : kRunPictureKinds) {
+        const std::string name = run.at("name").get<std::string>() + "-" + kind;
+        const fs::path png = work / (name + ".png");
+        if (fs::exists(png)) out[name] = base64_encode(read_file(png));
+      }
   return out;
 }
 

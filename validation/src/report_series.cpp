@@ -130,4 +130,11 @@ json series_json(const std::vector<Observables>& runs, const SuiteResult& suite,
   return out;
 }
 
+void add_run_pictures(json& series, const std::vector<RunPicture>& pictures) {
+  json list = json::array();
+  for (const auto& p : pictures)
+    if (p.missing.empty() && !p.data.is_null()) list.push_back(p.data);
+  series["run_pictures"] = std::move(list);
+}
+
 }  // namespace dembench::validation::report_detail

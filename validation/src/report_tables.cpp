@@ -137,54 +137,6 @@ std::string excluded_markdown(const SuiteResult& suite) {
   return md.str();
 }
 
-std::string agreement_section(const SuiteResult& suite, const Criteria& criteria) {
-  std::ostringstream h;
-  h << "<h2>Cross-engine agreement</h2>\n";
-  if (suite.agreement_checks.empty()) {
-    h << "<p class=note>Only one engine: nothing to compare.</p>\n";
-    return h.str();
-  }
-  // Matrix: observables by engine pair, cells "agreeing / shared cases".
-  std::vector<std::string> pairs, observables;
-  std::map<std::pair<std::string, std::string>, const CheckResult*> cell;
-  for (const auto& c : suite.agreement_checks) {
-    const auto colon = c.scope.find(": ");
-    const std::string o = c.scope.substr(0, colon), p = c.scope.substr(colon + 2);
-    if (std::find(observables.begin(), observables.end(), o) == observables.end()) observables.push_back(o);
-    if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
-    cell[{o, p}] = &c;
-  }
-  h << "<table><tr><th>observable</th>";
-  for (const auto& p : pairs) h << "<th>" << html_escape(p) << "</th>";
-  h << "</tr>\n";
-  for (const auto& o : observables) {
-    h << "<tr><td>" << html_escape(o) << "</td>";
-    for (const auto& p : pairs) {
-      const auto it = cell.find({o, p});
-      if (it == cell.end()) {
-        h << "<td></td>";
-        continue;
-      }
-      h << "<td class=" << status_class(it->second->status) << " title=\""
-        << html_escape(it->second->detail) << "\">" << html_escape(it->second->detail) << "</td>";
-    }
-    h << "</tr>\n";
-  }
-  h << "</table>\n<p>" << html_escape(criteria.at("agreement").measure) << "</p>\n";
-  h << "<details><summary>Every comparison</summary><table><tr><th>case</th><th>observable</th>"
-       "<th>engine a</th><th>value a</th><th>engine b</th><th>value b</th><th>|a-b|/σ</th>"
-       "<th>relative</th><th>agree</th></tr>\n";
-  for (const auto& e : suite.agreement)
-    h << "<tr><td>" << html_escape(e.case_name) << "</td><td>" << html_escape(e.observable)
-      << "</td><td>" << html_escape(e.engine_a) << "</td><td>" << fmt_value(e.a, e.ua)
-      << "</td><td>" << html_escape(e.engine_b) << "</td><td>" << fmt_value(e.b, e.ub)
-      << "</td><td>" << fmt::format("{:.3g}", e.normalised) << "</td><td>"
-      << fmt::format("{:.3g}", e.relative) << "</td><td class=" << (e.agree ? "pass" : "fail")
-      << ">" << (e.agree ? "yes" : "no") << "</td></tr>\n";
-  h << "</table></details>\n";
-  return h.str();
-}
-
 std::string runs_table(const std::vector<Observables>& runs) {
   std::ostringstream h;
   h << "<h2>Runs: case parameters and main observables</h2>\n<table><tr><th>engine</th>"

@@ -21,6 +21,8 @@ RunInfo run_info(const Trajectory& t, const Case& c) {
   r.engine_version = t.header.engine_version;
   r.case_name = t.header.case_name.empty() ? c.name : t.header.case_name;
   r.case_sha256 = t.header.case_sha256.empty() ? c.sha256() : t.header.case_sha256;
+  r.contact_law = c.contact.law;
+  r.conditions_sha256 = c.source_text.empty() ? std::string{} : c.conditions_sha256();
   r.diameter = s.geometry.diameter;
   const auto density = [&](const std::string& name) {
     const auto it = c.materials.find(name);

@@ -1,49 +1,10 @@
-#include <unistd.h>
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "report_test_support.hpp"
 
-#include "dembench/error.hpp"
-#include "dembench/subprocess.hpp"
-#include "dembench/validation/report.hpp"
-#include "synthetic.hpp"
-#include "synthetic_campaign.hpp"
-
-namespace dv = dembench::validation;
-namespace fs = std::filesystem;
+using namespace report_test;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::size_t count(const std::string& hay, const std::string& needle) {
-  std::size_t n = 0;
-  for (auto p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
-  return n;
-}
-
-// DIR/<job>/<engine>/obs.json for two engines, one of them off on shear rate.
-fs::path make_campaign_dir(const std::string& name, bool shifted) {
-  const fs::path dir = fs::path(DEMBENCH_BINARY_DIR) / "validation_test_tmp" / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  auto a = dv::testing::paper_like_campaign("alpha", 1.0, false, 21);
-  auto b = dv::testing::paper_like_campaign("beta", 1.0, false, 22);
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (shifted) b[i].values[dv::obs::shear_rate].value *= 1.3;
-    dv::write_observables(dir / a[i].run.case_name / "alpha" / "obs.json", a[i]);
-    dv::write_observables(dir / b[i].run.case_name / ("beta.obs.json"), b[i]);
-  }
-  std::ofstream(dir / "bench.json")
-      << R"({"machine": "test", "results": [{"engine": "alpha", "n": 1000, "particle_steps_per_s": 1.5e6}]})";
-  return dir;
-}
 
 // DIR/<job>/alpha/obs.json for one engine at each of the given rigidities.
 fs::path make_kappa_dir(const std::string& name, const std::vector<dv::testing::PaperLaw>& laws) {
@@ -58,39 +19,6 @@ fs::path make_kappa_dir(const std::string& name, const std::vector<dv::testing::
 
 const dv::testing::PaperLaw kSoft{0.3, 1.0, 1840.0, 290.0};
 const dv::testing::PaperLaw kStiff{0.6, 1.4, 8540.0, 29.0};
-
-// The project's criteria with fewer bootstrap resamples (quick in Debug).
-fs::path quick_criteria(const fs::path& dir) {
-  std::ifstream in(fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "criteria.toml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  for (const char* from : {"bootstrap = 1000", "bootstrap = 200"}) {
-    const auto at = text.find(from);
-    if (at != std::string::npos) text.replace(at, std::string(from).size(), "bootstrap = 40");
-  }
-  for (auto at = text.find("bootstrap = 200"); at != std::string::npos; at = text.find("bootstrap = 200"))
-    text.replace(at, 15, "bootstrap = 40");
-  const fs::path out = dir.parent_path() / (dir.filename().string() + "-criteria.toml");
-  std::ofstream(out) << text;
-  return out;
-}
-
-// The options every test starts from: the campaign folder and its criteria.
-dv::ReportOptions options_for(const fs::path& dir, bool figures) {
-  dv::ReportOptions opt;
-  opt.dir = dir;
-  opt.criteria = quick_criteria(dir);
-  opt.figures = figures;
-  return opt;
-}
-
-bool matplotlib_available() {
-  const auto py = dembench::plot_python();
-  if (py.empty()) return false;
-  const auto out = dembench::capture_output({py.string(), "-c", "import matplotlib; print('mpl-ok')"});
-  return out && out->find("mpl-ok") != std::string::npos;
-}
 
 }  // namespace
 
@@ -171,16 +99,20 @@ TEST(Report, EmbedsEveryFigure) {
     EXPECT_NE(html.find("id=\"" + name + "\""), std::string::npos) << name;
 }
 
-// The report renders in a real browser: headless Chromium loads the page,
-// the page's self-check records each figure's decoded width and inked
-// fraction in the DOM, and a screenshot must not be blank.
+// The report renders in a real browser: headless Chromium loads the page;
+// the page's self-check records in the DOM where the claims matrix starts,
+// every image's decoded width and each figure's inked fraction; every image
+// (the figures and one run's pictures) must load, the matrix must be on the
+// first screen, and a screenshot of that screen must show its colours.
 TEST(Report, RendersInHeadlessChromium) {
   const auto chromium = dembench::find_executable("chromium");
   if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (Debian package chromium)";
   if (!matplotlib_available()) GTEST_SKIP() << "python3-matplotlib is not installed";
   const fs::path dir = make_campaign_dir("report_render", false);
+  add_trajectory_run(dir, "with-trajectory");
   const dv::ReportOptions opt = options_for(dir, true);
   const auto r = dv::write_report(opt);
+  ASSERT_EQ(r.pictures, 3U);
   const std::vector<std::string> flags{"--headless",        "--no-sandbox",
                                        "--disable-gpu",     "--disable-background-networking",
                                        "--no-first-run",    "--hide-scrollbars",
@@ -191,6 +123,7 @@ TEST(Report, RendersInHeadlessChromium) {
   dembench::ProcessSpec dom;
   dom.argv = {chromium.string()};
   dom.argv.insert(dom.argv.end(), flags.begin(), flags.end());
+  dom.argv.push_back("--window-size=1400,900");
   dom.argv.push_back("--dump-dom");
   dom.argv.push_back(url);
   dom.work_dir = dir;
@@ -201,25 +134,41 @@ TEST(Report, RendersInHeadlessChromium) {
   const std::string html = slurp(dom.log);
   ASSERT_NE(html.find("data-figures-checked=\"yes\""), std::string::npos)
       << "the page's self-check did not run";
+  // The matrix is on the first screen (900 px high), its top well inside it.
+  const auto top = html.find("data-matrix-top=\"");
+  ASSERT_NE(top, std::string::npos) << "no claims matrix on the page";
+  EXPECT_LT(std::stoi(html.substr(top + 17)), 300);
+  // Every image decoded: the figures and the run's three pictures.
+  const auto images = img_tags(html);
+  EXPECT_EQ(images.size(), dv::report_figures().size() + 3);
+  const auto n = html.find("data-images=\""), loaded = html.find("data-images-loaded=\"");
+  ASSERT_NE(n, std::string::npos);
+  ASSERT_NE(loaded, std::string::npos);
+  EXPECT_EQ(std::stoul(html.substr(n + 13)), images.size());
+  EXPECT_EQ(std::stoul(html.substr(loaded + 20)), images.size());
+  for (const auto& tag : images) {
+    const auto w = tag.find("data-width=\"");
+    ASSERT_NE(w, std::string::npos) << tag.substr(0, 80);
+    EXPECT_GT(std::stoi(tag.substr(w + 12)), 100) << tag.substr(0, 80) << " did not decode";
+  }
   for (const auto& name : dv::report_figures()) {
     const auto at = html.find("id=\"" + name + "\"");
     ASSERT_NE(at, std::string::npos) << name;
     const auto tag_end = html.find('>', html.find("<img", at));
     const std::string tag = html.substr(at, tag_end - at);
-    const auto w = tag.find("data-width=\"");
     const auto k = tag.find("data-inked=\"");
-    ASSERT_NE(w, std::string::npos) << name;
     ASSERT_NE(k, std::string::npos) << name;
-    EXPECT_GT(std::stoi(tag.substr(w + 12)), 100) << name << " did not decode";
     const double inked = std::stod(tag.substr(k + 12));
     EXPECT_GT(inked, 0.02) << name << " is blank";
     EXPECT_LT(inked, 0.9) << name << " is a solid block";
   }
 
+  // The first screen as a reader sees it: not blank, and the matrix's
+  // verdict colours on it.
   dembench::ProcessSpec shot = dom;
   shot.argv = {chromium.string()};
   shot.argv.insert(shot.argv.end(), flags.begin(), flags.end());
-  shot.argv.push_back("--window-size=1400,5000");
+  shot.argv.push_back("--window-size=1400,900");
   shot.argv.push_back("--screenshot=" + (dir / "screenshot.png").string());
   shot.argv.push_back(url);
   shot.log = dir / "screenshot.log";
@@ -228,9 +177,10 @@ TEST(Report, RendersInHeadlessChromium) {
   const auto verdict = dembench::capture_output(
       {dembench::plot_python().string(),
        (fs::path(DEMBENCH_SOURCE_DIR) / "validation" / "tests" / "check_screenshot.py").string(),
-       (dir / "screenshot.png").string()});
+       (dir / "screenshot.png").string(), "--verdict-colours"});
   ASSERT_TRUE(verdict.has_value());
   EXPECT_NE(verdict->find("not-blank"), std::string::npos) << *verdict;
+  EXPECT_NE(verdict->find("verdict-colours"), std::string::npos) << *verdict;
   EXPECT_EQ(verdict->find("Traceback"), std::string::npos) << *verdict;
 }
 

@@ -82,9 +82,10 @@ std::vector<CheckRow> judge(const Suite& suite, const SuiteResult& results) {
       row.theory = v->theory;
       const double scale = c.error == "maw" ? j.theory.maw_scale : std::abs(v->theory);
       row.error = scale > 0 ? (v->measured - v->theory) / scale : (v->measured - v->theory);
-      row.tolerance = c.tolerance_for(j.engine);
+      const std::string& whose = results.law.empty() ? j.engine : results.law;
+      row.tolerance = c.tolerance_for(whose);
       row.pass = std::isfinite(row.error) && std::abs(row.error) <= row.tolerance;
-      row.note = c.note_for(j.engine);
+      row.note = c.note_for(whose);
       rows.push_back(std::move(row));
     }
   return rows;

@@ -10,5 +10,6 @@ namespace dembench {
 std::unique_ptr<Engine> make_reference_engine();
 std::unique_ptr<Engine> make_liggghts_engine();
 std::unique_ptr<Engine> make_yade_engine();
+std::unique_ptr<Engine> make_lammps_engine();
 
 }  // namespace dembench

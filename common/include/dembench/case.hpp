@@ -35,10 +35,18 @@ const char* to_string(GravityMode m);
 double bed_gravity(GravityMode m, double g);
 double intruder_gravity(GravityMode m, double g, double rho_light, double rho_heavy);
 
-// The contact law is design §4; only its parameters vary between cases.
+// The names a case may give as [contact] law (docs/contact_laws.md):
+// "liggghts" is design §4's common law, "yade" YADE 2023.02a's Hertz-Mindlin,
+// "lammps" LAMMPS 20220106's granular hertz/material + mindlin (its README).
+const std::vector<std::string>& known_contact_laws();
+
+// The contact law's parameters, and which law (design §4, docs/contact_laws.md).
 struct ContactSettings {
   double restitution = 0.9;       // e, one value for every pair
   double stiffness_scale = 100.0; // every E is divided by this
+  // One of known_contact_laws(); empty: every engine runs its own law (the
+  // first it declares; reference_dem's is "liggghts").
+  std::string law;
   // Friction of a pair: the smaller of the two materials' mu (both are 0.3 in
   // the paper, so the rule only matters for verification cases).
 };
@@ -146,6 +154,10 @@ struct Case {
 
   // SHA-256 of source_text, hex. Case identity for resumable campaigns.
   [[nodiscard]] std::string sha256() const;
+  // SHA-256 of what the run simulates: the case without its name,
+  // description and [contact] law, keys in order. Runs of one condition under
+  // two laws, or from two jobs of a campaign, share it (docs/contact_laws.md).
+  [[nodiscard]] std::string conditions_sha256() const;
 };
 
 // Quantities computed from a case in exactly one place (case_derived.cpp) so

@@ -55,13 +55,18 @@ struct Capabilities {
   int max_ranks = 1;                     // MPI ranks; 1: no MPI
   int max_threads = 1;                   // threads it uses at most; more are not used
   bool reference_baseline = false;       // the suite's own engine, the baseline of *_vs_reference comparisons
-  std::vector<std::string> contact_laws; // how it realises design §4, e.g. "hertz tangential history"
+  // The contact laws it runs exactly, by name (known_contact_laws(),
+  // docs/contact_laws.md); the first is its own, run when a case names none.
+  std::vector<std::string> contact_laws;
   std::vector<CaseKind> case_kinds;
   std::vector<GravityMode> gravity_modes;
   std::vector<Boundary> boundaries;
   [[nodiscard]] bool supports(CaseKind k) const;
   [[nodiscard]] bool supports(GravityMode m) const;
   [[nodiscard]] bool supports(Boundary b) const;
+  // Whether a case's [contact] law (empty: the engine's own) runs here.
+  [[nodiscard]] bool runs_law(const std::string& law) const;
+  [[nodiscard]] std::string own_law() const;
   // The ranks a run asking for `ranks` gets: at most max_ranks.
   [[nodiscard]] int ranks_for(int ranks) const;
 };
@@ -95,6 +100,11 @@ struct EngineInfo {
 
 // All registered engines, in the order they are listed.
 const std::vector<EngineInfo>& engine_registry();
+// Adds an engine of the caller's own after the built-in ones, e.g. an outside
+// project's to run the conformance suite on it (examples/engine_plugin). Call
+// it before anything else uses the registry (the vector above grows); throws
+// EngineError for an empty name or factory, or a name already registered.
+void register_engine(EngineInfo info);
 std::unique_ptr<Engine> make_engine(const std::string& name);  // EngineError if unknown
 // The capabilities of a registered engine; EngineError if unknown.
 Capabilities engine_capabilities(const std::string& name);

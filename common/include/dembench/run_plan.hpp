@@ -59,6 +59,7 @@ struct RunPlan {
   double dt = 0.0;
   double skin = 0.0;         // Verlet skin, m
   double restitution = 0.0;  // e, one value for every pair
+  std::string law;           // the case's [contact] law; empty: the engine's own
   std::vector<PlanMaterial> materials;         // in State::material_names order
   std::vector<std::vector<PairContact>> pairs;  // pairs[a][b], a and b material indices
 

@@ -106,8 +106,9 @@ struct Trajectory {
 };
 
 // Streaming writer: writes NAME.PID-N.partial, a file of its own
-// (output_file.hpp), and renames it to NAME on close(). A writer destroyed
-// without close() (or a killed process) leaves only that partial file.
+// (output_file.hpp), and renames it to NAME on close(), then writes the XDMF
+// sidecar for ParaView (trajectory_xdmf.hpp). A writer destroyed without
+// close() (or a killed process) leaves only that partial file.
 class TrajectoryWriter {
  public:
   TrajectoryWriter(const std::filesystem::path& path, TrajectoryHeader header, const Box& box,
@@ -147,6 +148,12 @@ class TrajectoryReader {
   [[nodiscard]] std::vector<double> frame_times() const;
   [[nodiscard]] Frame frame(std::size_t i) const;
   [[nodiscard]] ContactList contacts(std::size_t i) const;
+  // Frames (or their contacts) [first, first + count), one hyperslab read per
+  // dataset: a reader that streams holds only `count` frames at a time.
+  [[nodiscard]] std::vector<Frame> frames(std::size_t first, std::size_t count) const;
+  [[nodiscard]] std::vector<ContactList> contacts(std::size_t first, std::size_t count) const;
+  // Contacts stored for frame i, from /contacts/offset (read when opened).
+  [[nodiscard]] std::size_t contact_count(std::size_t i) const;
   [[nodiscard]] std::vector<WallSample> walls() const;
   [[nodiscard]] Timing timing() const;
   [[nodiscard]] Trajectory read_all() const;

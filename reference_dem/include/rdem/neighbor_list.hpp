@@ -41,6 +41,9 @@ struct NeighborList {
   // evaluation): a pair that separates just clears its bit, so the force
   // pass never writes the slots of the pairs that are apart.
   std::vector<ShearSpring> shear;
+  // Per entry, the contact normal of the last force evaluation, for a law
+  // whose history turns with the contact plane (YADE's); empty otherwise.
+  std::vector<ShearSpring> normal_prev;
   std::vector<std::uint64_t> touching;  // one bit per entry
   [[nodiscard]] std::size_t pairs() const { return entries.size(); }
   [[nodiscard]] bool in_contact(std::size_t k) const { return (touching[k >> 6] >> (k & 63)) & 1U; }

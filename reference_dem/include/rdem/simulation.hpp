@@ -28,6 +28,11 @@ struct Gravity {
   double bed = 0.0;
   double intruder = 0.0;
 };
+// The contact law of the force pass (docs/contact_laws.md): the common law
+// (LIGGGHTS's hertz + tangential history, rdem/contact_law.hpp) or YADE's
+// Hertz-Mindlin (rdem/contact_law_yade.hpp).
+enum class ContactLaw : std::uint8_t { liggghts, yade };
+
 enum class TopWallMode {
   free_y,   // constant pressure: v_y from the load P A and the contact forces
   fixed_y,  // constant volume: v_y = 0
@@ -58,6 +63,7 @@ struct Config {
   double dt = 0.0;
   double skin = 0.0;
   double restitution = 0.9;
+  ContactLaw law = ContactLaw::liggghts;
   std::vector<Material> materials;
   Gravity gravity{};  // none by default
   TopWallMode top_mode = TopWallMode::fixed_y;
@@ -172,9 +178,12 @@ class Simulation {
   [[noreturn]] void report_blow_up();
   void refresh_derived_arrays();  // after construction, permutation, gravity change
   void reset_loads(Load* loads) const;
-  template <bool Record, bool UpdateHistory>
+  template <bool Yade, bool Record, bool UpdateHistory>
   void force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
                    std::vector<ContactRecord>* records, int* bad);
+  template <bool Yade>
+  void pairs_of_law(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
+                    std::vector<ContactRecord>* records, int* bad);
   void pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
              std::vector<ContactRecord>* records, int* bad);
 

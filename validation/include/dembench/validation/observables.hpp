@@ -21,7 +21,7 @@ namespace dembench::validation {
 
 inline constexpr const char* kObservablesSchema = "dembench-observables";
 inline constexpr int kObservablesSchemaMajor = 1;
-inline constexpr int kObservablesSchemaMinor = 1;  // 1.1: health, gravity accelerations
+inline constexpr int kObservablesSchemaMinor = 2;  // 1.1: health, gravity accelerations; 1.2: contact_law, conditions_sha256
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -59,6 +59,11 @@ struct RunInfo {
   std::string engine_version;
   std::string case_name;
   std::string case_sha256;
+  // The case's [contact] law (empty: the engine's own) and the hash of its
+  // conditions without the law (Case::conditions_sha256): the law
+  // decomposition pairs runs by it.
+  std::string contact_law;
+  std::string conditions_sha256;
   std::string source;          // trajectory path
   double diameter = kNaN;      // mean diameter d, m
   double rho_light = kNaN;

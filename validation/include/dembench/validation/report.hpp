@@ -1,15 +1,18 @@
 #pragma once
 // `dembench report DIR`: every observables file under DIR, the checks, the
 // cross-engine agreement, the paper's figures (matplotlib, via
-// validation/plot_report.py), how the checks' numbers move with rigidity κ
-// when the runs hold several (rigidity.hpp), and the bench tables, in one
-// self-contained HTML page plus a short Markdown summary.
+// validation/plot_report.py), per-run pictures from the runs' trajectories,
+// how the checks' numbers move with rigidity κ when the runs hold several
+// (rigidity.hpp), and the bench tables, in one self-contained HTML page that
+// opens on the claims × engines matrix, plus a Markdown check table and the
+// matrix alone as Markdown and JSON (the summary files).
 //
 // Layout of DIR (searched recursively; anything else is ignored):
 //   **/obs.json, **/*.obs.json   one run's observables (dembench extract -o)
 //   **/bench.json                per-step cost results (dembench bench), optional
 // The suggested campaign layout is DIR/<job>/<engine>/obs.json.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,17 +25,28 @@ struct ReportOptions {
   std::filesystem::path dir;
   std::filesystem::path html;         // default DIR/report.html
   std::filesystem::path markdown;     // default: html with extension .md
+  // The matrices alone. Default: beside the page, html with extension
+  // .summary.md / .summary.json (report.summary.md): a campaign folder's
+  // summary.md and summary.json are the campaign's job table.
+  std::filesystem::path summary_markdown;
+  std::filesystem::path summary_json;
   std::filesystem::path criteria;     // default default_criteria_path()
   std::filesystem::path plot_script;  // default default_plot_script()
   bool figures = true;                // false: no Python, a note instead of the figures
+  // For the law / implementation decomposition (law_decomposition.hpp): the
+  // reference engine and each engine's own contact law, from the registry
+  // (the app fills them; empty: no decomposition).
+  std::string reference_engine;
+  std::map<std::string, std::string> own_laws;
 };
 
 struct ReportOutcome {
   std::size_t runs = 0;
   std::size_t excluded = 0;           // runs left out of every claim (unhealthy or not judged)
   std::size_t passed = 0, failed = 0, inconclusive = 0;
-  std::vector<std::string> figures;   // names of the figures embedded
-  std::filesystem::path html, markdown;
+  std::vector<std::string> figures;   // names of the figures embedded (not the runs' pictures)
+  std::size_t pictures = 0;           // per-run pictures embedded
+  std::filesystem::path html, markdown, summary_markdown, summary_json;
   std::string markdown_text;
   // A claim failed; inconclusive checks are not failures.
   [[nodiscard]] bool claims_failed() const { return failed > 0; }

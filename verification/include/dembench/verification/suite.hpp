@@ -88,6 +88,10 @@ struct CheckRow {
 struct SuiteResult {
   std::vector<std::string> engines;
   std::string baseline;  // the engine *_vs_reference criteria compare with (the registry's reference)
+  // The [contact] law every job ran with; empty: each engine's own. An
+  // engine override of a criterion describes a law, so under a named law the
+  // override of that name applies to every engine (docs/contact_laws.md).
+  std::string law;
   std::vector<JobResult> jobs;
   std::vector<CheckRow> checks;
   [[nodiscard]] bool all_pass() const;

@@ -42,60 +42,28 @@ template <bool UpdateHistory, bool Record>
 [[gnu::always_inline]] inline int contact_law_block(ContactBlock& b, int m, const LawConstants& c) {
   int bad = 0;
   for (int q = 0; q < m; ++q) {
-    const double r = std::sqrt(b.rsq[q]);
-    const double radsum = b.ri[q] + b.rj[q];
-    // 1/r, R* = r_i r_j/(r_i + r_j) and m* = 1/(1/m_i + 1/m_j) from one division
-    const double cimsum = b.cims[q];
-    const double inv = 1.0 / (radsum * cimsum * r);
-    const double rinv = radsum * cimsum * inv;
-    const double reff = b.ri[q] * b.rj[q] * cimsum * r * inv;
-    const double meff = radsum * r * inv;
-    const double n[3] = {b.dx[q] * rinv, b.dy[q] * rinv, b.dz[q] * rinv};
-    const double overlap = radsum - r;
-    bad |= overlap > c.blow * reff ? 1 : 0;
+    const force::ContactGeometry g = force::contact_geometry(b, q);
+    bad |= g.overlap > c.blow * g.reff ? 1 : 0;
     const double vr[3] = {b.vrx[q], b.vry[q], b.vrz[q]};
     const double wi[3] = {b.wix[q], b.wiy[q], b.wiz[q]};
     const double wj[3] = {b.wjx[q], b.wjy[q], b.wjz[q]};
-    const double ci = law::contact_radius(b.ri[q], overlap);
-    const double cj = law::contact_radius(b.rj[q], overlap);
+    const double ci = law::contact_radius(b.ri[q], g.overlap);
+    const double cj = law::contact_radius(b.rj[q], g.overlap);
     double vt[3];
     double vn;
-    law::contact_tangential_velocity(vr, n, wi, wj, ci, cj, vt, &vn);
+    law::contact_tangential_velocity(vr, g.n, wi, wj, ci, cj, vt, &vn);
     const law::HertzCoefficients coef{b.kn[q], b.kt[q], b.damp[q], b.ratio[q]};
-    const law::NormalForce nf = law::hertz_normal(coef, reff, meff, overlap, vn);
+    const law::NormalForce nf = law::hertz_normal(coef, g.reff, g.meff, g.overlap, vn);
     double shear[3] = {b.shx[q], b.shy[q], b.shz[q]};
     double ft[3];
-    law::tangential_history(shear, n, vt, c.dt, nf.kt, nf.gamma_t, b.mu[q], nf.fn, UpdateHistory, ft);
+    law::tangential_history(shear, g.n, vt, c.dt, nf.kt, nf.gamma_t, b.mu[q], nf.fn, UpdateHistory, ft);
     b.shx[q] = shear[0];
     b.shy[q] = shear[1];
     b.shz[q] = shear[2];
-    b.fx[q] = nf.fn * n[0] + ft[0];
-    b.fy[q] = nf.fn * n[1] + ft[1];
-    b.fz[q] = nf.fn * n[2] + ft[2];
-    // n x F_t, shared by both torques (law::contact_torque, factored)
-    const double c0 = n[1] * ft[2] - n[2] * ft[1];
-    const double c1 = n[2] * ft[0] - n[0] * ft[2];
-    const double c2 = n[0] * ft[1] - n[1] * ft[0];
-    b.tix[q] = -(ci * c0);
-    b.tiy[q] = -(ci * c1);
-    b.tiz[q] = -(ci * c2);
-    b.tjx[q] = -(cj * c0);
-    b.tjy[q] = -(cj * c1);
-    b.tjz[q] = -(cj * c2);
-    if constexpr (Record) {
-      b.overlap[q] = overlap;
-      b.fn[q] = nf.fn;
-      b.nx[q] = n[0];
-      b.ny[q] = n[1];
-      b.nz[q] = n[2];
-      b.ftx[q] = ft[0];
-      b.fty[q] = ft[1];
-      b.ftz[q] = ft[2];
-    }
+    force::store_contact<Record, false>(b, q, g, nf.fn, ft, ci, cj);
   }
   return bad;
 }
-
 
 // [begin, end) starts on a multiple of 64, so each block owns whole words
 // of the touching bits and threads never share one. Returns the blow-up flag.

@@ -5,6 +5,7 @@
 // With AVX2 and FMA they move whole records as vectors (record_simd.hpp);
 // without, the same stages run one pair at a time.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "rdem/contact_law.hpp"
@@ -60,6 +61,57 @@ struct PassData {
 };
 
 inline bool was_touching(const ContactBlock& b, int q) { return (b.was[q >> 6] >> (q & 63)) & 1U; }
+
+// Stage 3's first and last parts, the same for every law. The geometry of
+// contact q: the unit normal, the overlap, R* and m*, with 1/r, R* and m*
+// from one division.
+struct ContactGeometry {
+  double n[3];
+  double overlap, reff, meff;
+};
+[[gnu::always_inline]] inline ContactGeometry contact_geometry(const ContactBlock& b, int q) {
+  const double r = std::sqrt(b.rsq[q]);
+  const double radsum = b.ri[q] + b.rj[q];
+  const double cimsum = b.cims[q];
+  const double inv = 1.0 / (radsum * cimsum * r);
+  const double rinv = radsum * cimsum * inv;
+  return {{b.dx[q] * rinv, b.dy[q] * rinv, b.dz[q] * rinv},
+          radsum - r,
+          b.ri[q] * b.rj[q] * cimsum * r * inv,
+          radsum * r * inv};
+}
+
+// The force on i, both torques (-c n x F_t, the cross product shared) and,
+// when recorded, the contact's values; KeepNormal also when not recorded.
+template <bool Record, bool KeepNormal>
+[[gnu::always_inline]] inline void store_contact(ContactBlock& b, int q, const ContactGeometry& g, double fn,
+                                                 const double* ft, double ci, double cj) {
+  const double* n = g.n;
+  b.fx[q] = fn * n[0] + ft[0];
+  b.fy[q] = fn * n[1] + ft[1];
+  b.fz[q] = fn * n[2] + ft[2];
+  const double c0 = n[1] * ft[2] - n[2] * ft[1];
+  const double c1 = n[2] * ft[0] - n[0] * ft[2];
+  const double c2 = n[0] * ft[1] - n[1] * ft[0];
+  b.tix[q] = -(ci * c0);
+  b.tiy[q] = -(ci * c1);
+  b.tiz[q] = -(ci * c2);
+  b.tjx[q] = -(cj * c0);
+  b.tjy[q] = -(cj * c1);
+  b.tjz[q] = -(cj * c2);
+  if constexpr (Record || KeepNormal) {
+    b.nx[q] = n[0];
+    b.ny[q] = n[1];
+    b.nz[q] = n[2];
+  }
+  if constexpr (Record) {
+    b.overlap[q] = g.overlap;
+    b.fn[q] = fn;
+    b.ftx[q] = ft[0];
+    b.fty[q] = ft[1];
+    b.ftz[q] = ft[2];
+  }
+}
 
 #if RDEM_RECORD_SIMD
 using namespace simd;

@@ -1,5 +1,7 @@
 # Each engine's adapter is its own library; the registry links them all.
 add_subdirectory(reference)
+# Shared by the LIGGGHTS and LAMMPS adapters, so before them.
+add_subdirectory(lammps_family)
 add_subdirectory(liggghts)
 add_subdirectory(yade)
 add_subdirectory(lammps)

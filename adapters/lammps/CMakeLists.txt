@@ -11,7 +11,8 @@ add_library(dembench_adapter_lammps
 add_library(dembench::adapter_lammps ALIAS dembench_adapter_lammps)
 target_include_directories(dembench_adapter_lammps PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>)
-target_link_libraries(dembench_adapter_lammps PUBLIC dembench::common PRIVATE fmt::fmt)
+# PUBLIC: the adapter's internal headers, which its tests include, include the family's.
+target_link_libraries(dembench_adapter_lammps PUBLIC dembench::common dembench_lammps_family PRIVATE fmt::fmt)
 dembench_set_warnings(dembench_adapter_lammps)
 
 if(DEMBENCH_BUILD_TESTS)

@@ -4,7 +4,6 @@
 // (lammps_deck_fixes.cpp), dumps, the wall file and the stages
 // (lammps_deck_output.cpp). lammps_input.cpp puts them together. Every
 // number is the run plan's.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -21,9 +20,7 @@ std::vector<int> assign_types(const ParticleTable& p, std::vector<AtomType>& typ
 // " 1 3" for the types of one kind; empty when none.
 std::string type_list(const std::vector<AtomType>& types, ParticleKind kind);
 
-struct BoxBounds {
-  std::array<double, 2> x{}, y{}, z{};
-};
+using lammps_family::BoxBounds;
 
 // One `pair_coeff I J` line per type pair I <= J, every one explicit
 // (this build mixes cross-type coefficients wrongly): design §4's law for the

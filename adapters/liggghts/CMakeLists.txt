@@ -11,7 +11,8 @@ add_library(dembench_adapter_liggghts
 add_library(dembench::adapter_liggghts ALIAS dembench_adapter_liggghts)
 target_include_directories(dembench_adapter_liggghts PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>)
-target_link_libraries(dembench_adapter_liggghts PUBLIC dembench::common PRIVATE fmt::fmt)
+# PUBLIC: the adapter's internal headers, which its tests include, include the family's.
+target_link_libraries(dembench_adapter_liggghts PUBLIC dembench::common dembench_lammps_family PRIVATE fmt::fmt)
 dembench_set_warnings(dembench_adapter_liggghts)
 
 if(DEMBENCH_BUILD_TESTS)

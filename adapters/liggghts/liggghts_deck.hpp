@@ -4,7 +4,6 @@
 // (liggghts_deck_fixes.cpp), dumps and the wall file
 // (liggghts_deck_output.cpp), the stage loop (liggghts_deck_stages.cpp).
 // liggghts_input.cpp puts them together. Every number is the run plan's.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -21,9 +20,7 @@ std::vector<int> assign_types(const ParticleTable& p, std::vector<AtomType>& typ
 // " 1 3" for the types of one kind; empty when none.
 std::string type_list(const std::vector<AtomType>& types, ParticleKind kind);
 
-struct BoxBounds {
-  std::array<double, 2> x{}, y{}, z{};
-};
+using lammps_family::BoxBounds;
 
 // Units, atom style, data file, the contact law of design §4 with the plan's
 // per-type materials and per-pair friction and restitution, neighbours.

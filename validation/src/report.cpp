@@ -243,10 +243,10 @@ std::string page_html(const ReportOptions& opt, const Inputs& in, const ReportOu
                       const SuiteResult& suite, const RigidityAnalysis& rigidity,
                       const std::vector<RunPicture>& pictures,
                       const std::map<std::string, std::string>& figures,
-                      const std::string& figure_note) {
+                      const std::string& figure_note, const std::string& decomposition_html) {
   std::ostringstream h;
   h << kPageHead << "<h1>dembench report</h1>\n" << first_screen_html(res, suite);
-  h << agreement_section(suite, in.criteria) << decomposition(opt, in).html;
+  h << agreement_section(suite, in.criteria) << decomposition_html;
   h << "<h2 id=figures>Figures</h2>\n";
   if (!figure_note.empty()) h << "<p class=note>" << html_escape(figure_note) << "</p>\n";
   for (const auto& name : report_figures())
@@ -300,7 +300,9 @@ ReportOutcome write_report(const ReportOptions& opt) {
     if (k.starts_with("run-")) ++res.pictures;
     else res.figures.push_back(k);
   }
-  write_text_file_atomically(res.html, page_html(opt, in, res, suite, rigidity, pictures, figures, figure_note));
+  const LawDecompositionSection split = decomposition(opt, in);
+  write_text_file_atomically(res.html,
+                             page_html(opt, in, res, suite, rigidity, pictures, figures, figure_note, split.html));
 
   const std::string generated = utc_now();
   const SummaryInput summary{res, suite, opt.dir, generated};
@@ -316,7 +318,7 @@ ReportOutcome write_report(const ReportOptions& opt) {
                     res.excluded, res.html.string())
      << matrix_markdown(claim_matrix(suite)) << '\n'
      << kVerdictRule << "\n\n"
-     << checks_markdown(suite) << decomposition(opt, in).markdown << excluded_markdown(suite)
+     << checks_markdown(suite) << split.markdown << excluded_markdown(suite)
      << rigidity_markdown(rigidity);
   res.markdown_text = md.str();
   write_text_file_atomically(res.markdown, res.markdown_text);

@@ -11,6 +11,9 @@ option(DEMBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DEMBENCH_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 option(DEMBENCH_WERROR "Treat warnings as errors (CI)" OFF)
 option(DEMBENCH_FUZZ "Build the libFuzzer targets (clang; the asan preset)" OFF)
+# A test build only: reference_dem adds a deliberate O(N^1.5) cost to every
+# force evaluation, to show that the CI scaling gate trips (bench/README.md).
+option(DEMBENCH_INJECT_SCALING_REGRESSION "Slow reference_dem down as N^1.5 (to test the scaling gate)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(dembench_warnings)

@@ -52,6 +52,11 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES tests/engine_cell.cpp tests/conformance.cpp tests/test_engine_law_emulation.cpp
     LIBS dembench::adapters dembench::verification
     TIMEOUT 900)
+  # The early stop (docs/design.md §7) on the engines that declare it.
+  dembench_add_test(engine_early_stop_tests engine
+    SOURCES tests/test_engine_early_stop.cpp
+    LIBS dembench::adapters dembench::validation
+    TIMEOUT 300)
   dembench_add_test(engine_timeout_tests engine
     SOURCES tests/engine_cell.cpp tests/test_engine_timeout.cpp
     LIBS dembench::adapters

@@ -7,6 +7,7 @@ add_library(dembench_cli STATIC
   cmd_prepare.cpp
   cmd_run.cpp
   cmd_extract.cpp
+  cmd_early_stop.cpp
   cmd_report.cpp
   cmd_verify.cpp
   cmd_bench.cpp
@@ -83,9 +84,10 @@ if(DEMBENCH_BUILD_TESTS)
     LIBS dembench_cli)
   add_test(NAME cli.bench_tiny_every_engine
     COMMAND dembench bench --engines reference,liggghts,yade --sizes 1000 --steps 200 --repeats 1
-            -o ${CMAKE_CURRENT_BINARY_DIR}/bench_tiny/bench.json)
-  set_tests_properties(cli.bench_tiny_every_engine PROPERTIES LABELS engine TIMEOUT 600
-    PASS_REGULAR_EXPRESSION "reference .*liggghts .*yade ")
+            --threads 1,2 -o ${CMAKE_CURRENT_BINARY_DIR}/bench_tiny/bench.json)
+  # A second thread count adds a row for each engine that can use it.
+  set_tests_properties(cli.bench_tiny_every_engine PROPERTIES LABELS engine TIMEOUT 600 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "reference .*liggghts .*yade .*reference@2t ")
 endif()
 
 if(DEMBENCH_BUILD_TESTS)

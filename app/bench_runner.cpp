@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -142,6 +143,32 @@ Case under_law(Case c, const std::string& entry) {
 
 }  // namespace
 
+namespace {
+
+struct BenchRow {
+  std::string engine;  // ENGINE or ENGINE:LAW, as given
+  int threads = 1;
+  std::string label;
+};
+
+// Every engine at every thread count it can use; one that cannot is left
+// out of that count, and said so, rather than timed at fewer threads.
+std::vector<BenchRow> bench_rows(const BenchOptions& o) {
+  std::vector<BenchRow> rows;
+  for (const int t : o.threads)
+    for (const auto& e : o.engines) {
+      const int most = engine_capabilities(engine_under_law(e).engine).max_threads;
+      if (t > most) {
+        fmt::print(stderr, "bench: {} uses at most {} thread(s): not run at {} threads\n", e, most, t);
+        continue;
+      }
+      rows.push_back({e, t, t == 1 ? e : fmt::format("{}@{}t", e, t)});
+    }
+  return rows;
+}
+
+}  // namespace
+
 BenchResult run_bench(const BenchOptions& o) {
   BenchResult r;
   r.environment = environment(o);
@@ -150,7 +177,7 @@ BenchResult run_bench(const BenchOptions& o) {
     if (!o.state_file.empty()) return read_state(o.state_file);
     fmt::print(stderr, "bench: preparing the tile state from {}\n", o.case_file.string());
     ProgressLine line;
-    State s = prepare_shear_state(tile_case, [&line](const Progress& p) { line(p); }, o.threads);
+    State s = prepare_shear_state(tile_case, [&line](const Progress& p) { line(p); }, 1);
     line.finish();
     return s;
   }();
@@ -164,8 +191,9 @@ BenchResult run_bench(const BenchOptions& o) {
     // Refused before any run, not after the first sizes.
     check_supported(engine->capabilities(), under_law(tile_case, engine_name));
   }
+  const std::vector<BenchRow> rows = bench_rows(o);
   RunCounter counter("bench");
-  counter.set_total(o.sizes.size() * o.engines.size() * static_cast<std::size_t>(std::max(o.repeats, 0)));
+  counter.set_total(o.sizes.size() * rows.size() * static_cast<std::size_t>(std::max(o.repeats, 0)));
   for (const long long target : o.sizes) {
     // Tiles kx by kz, as square as the target allows.
     const double copies = std::max(1.0, static_cast<double>(target) / static_cast<double>(n0));
@@ -180,23 +208,24 @@ BenchResult run_bench(const BenchOptions& o) {
          {"case.name", fmt::format("\"{}-x{}z{}\"", tile_case.name, kx, kz)}},
         fmt::format("{} tiled {}x{}", o.case_file.string(), kx, kz));
     const auto n = static_cast<long long>(state.particles.size());
-    for (const auto& engine_name : o.engines) {
+    for (const auto& [engine_name, threads, label] : rows) {
       BenchPoint p;
-      p.engine = engine_name;
+      p.engine = label;
+      p.threads = threads;
       p.n = n;
       const Case run_case = under_law(c, engine_name);
       for (int rep = 0; rep < o.repeats; ++rep) {
         auto engine = make_engine(engine_under_law(engine_name).engine);
         RunOptions ro;
-        ro.threads = o.threads;
+        ro.threads = threads;
         ro.ranks = engine->capabilities().ranks_for(o.ranks);
         ro.write_output = false;
         ro.max_steps = o.steps;
         ro.timeout = std::chrono::seconds(o.timeout_seconds);
-        ro.work_dir = o.work_dir / fmt::format("{}-n{}-r{}", engine_under_law(engine_name).engine,
-                                               n, rep) / engine_under_law(engine_name).law;
+        ro.work_dir = o.work_dir / fmt::format("{}-n{}-t{}-r{}", engine_under_law(engine_name).engine,
+                                               n, threads, rep) / engine_under_law(engine_name).law;
         fs::remove_all(ro.work_dir);
-        counter.start(fmt::format("{} N = {} repeat {}/{}", engine_name, n, rep + 1, o.repeats));
+        counter.start(fmt::format("{} N = {} repeat {}/{}", label, n, rep + 1, o.repeats));
         const auto res = engine->run(run_case, state, ro.work_dir / "unused.h5", ro);
         if (o.verbose) print_engine_log(res.log);
         if (res.timing.steps <= 0 || res.timing.loop_seconds <= 0)
@@ -205,7 +234,7 @@ BenchResult run_bench(const BenchOptions& o) {
         p.loop_seconds.push_back(res.timing.loop_seconds);
         p.startup_seconds.push_back(res.timing.startup_seconds);
         counter.done(fmt::format("{:<9} N = {:>7}  repeat {}/{}: {} steps in {:.3f} s ({:.3g} particle-steps/s)",
-                                 engine_name, n, rep + 1, o.repeats, res.timing.steps, res.timing.loop_seconds,
+                                 label, n, rep + 1, o.repeats, res.timing.steps, res.timing.loop_seconds,
                                  static_cast<double>(n * res.timing.steps) / res.timing.loop_seconds));
       }
       p.median_loop_seconds = median(p.loop_seconds);
@@ -223,26 +252,29 @@ BenchResult run_bench(const BenchOptions& o) {
 nlohmann::json to_json(const BenchResult& r) {
   nlohmann::json results = nlohmann::json::array();
   for (const auto& p : r.points)
-    results.push_back({{"engine", p.engine}, {"n", p.n}, {"steps", p.steps},
+    results.push_back({{"engine", p.engine}, {"threads", p.threads}, {"n", p.n}, {"steps", p.steps},
                        {"loop_seconds", p.loop_seconds}, {"startup_seconds", p.startup_seconds},
                        {"median_loop_seconds", p.median_loop_seconds},
                        {"particle_steps_per_second", p.particle_steps_per_second},
                        {"spread", p.spread}, {"ratio_to_reference", p.ratio_to_reference}});
   nlohmann::json exps = nlohmann::json::object();
   for (const auto& [e, v] : r.exponents) exps[e] = {{"value", v.first}, {"stderr", v.second}};
-  return {{"schema", "dembench-bench"}, {"schema_version", {1, 0}}, {"environment", r.environment},
+  return {{"schema", "dembench-bench"}, {"schema_version", {1, 1}}, {"environment", r.environment},
           {"results", results}, {"exponents", exps}};
 }
 
 BenchResult bench_from_json(const nlohmann::json& j, const std::string& label) {
-  if (j.value("schema", "") != "dembench-bench" || j.value("schema_version", nlohmann::json::array()) != nlohmann::json({1, 0}))
-    throw SchemaError(fmt::format("{}: not a dembench-bench 1.0 file.", label));
+  const auto version = j.value("schema_version", nlohmann::json::array());
+  if (j.value("schema", "") != "dembench-bench" ||
+      (version != nlohmann::json({1, 0}) && version != nlohmann::json({1, 1})))
+    throw SchemaError(fmt::format("{}: not a dembench-bench 1.0 or 1.1 file.", label));
   BenchResult r;
   try {
     r.environment = j.at("environment");
     for (const auto& x : j.at("results")) {
       BenchPoint p;
       p.engine = x.at("engine").get<std::string>();
+      p.threads = x.value("threads", 1);  // 1.0 files: one thread
       p.n = x.at("n").get<long long>();
       p.steps = x.at("steps").get<long long>();
       p.loop_seconds = x.at("loop_seconds").get<std::vector<double>>();
@@ -260,10 +292,10 @@ BenchResult bench_from_json(const nlohmann::json& j, const std::string& label) {
 }
 
 std::string format_bench_table(const BenchResult& r) {
-  std::string out = fmt::format("{:<10} {:>8} {:>7} {:>12} {:>16} {:>8} {:>10} {:>10}\n", "engine", "N",
+  std::string out = fmt::format("{:<14} {:>8} {:>7} {:>12} {:>16} {:>8} {:>10} {:>10}\n", "engine", "N",
                                 "steps", "loop (s)", "particle-steps/s", "spread", "vs ref", "startup(s)");
   for (const auto& p : r.points)
-    out += fmt::format("{:<10} {:>8} {:>7} {:>12.4f} {:>16.4g} {:>7.0f}% {:>10.3f} {:>10.2f}\n", p.engine,
+    out += fmt::format("{:<14} {:>8} {:>7} {:>12.4f} {:>16.4g} {:>7.0f}% {:>10.3f} {:>10.2f}\n", p.engine,
                        p.n, p.steps, p.median_loop_seconds, p.particle_steps_per_second,
                        100.0 * p.spread, p.ratio_to_reference,
                        p.startup_seconds.empty() ? 0.0 : median(p.startup_seconds));
@@ -273,6 +305,21 @@ std::string format_bench_table(const BenchResult& r) {
 }
 
 namespace {
+// A ratio's baseline: one number for every N, or {"N": ratio, ...}, whose
+// entry nearest in log N applies (the lead changes with N, bench/README.md).
+double baseline_ratio_at(const nlohmann::json& value, long long n) {
+  if (value.is_number()) return value.get<double>();
+  double best = 0.0, distance = std::numeric_limits<double>::infinity();
+  for (const auto& [key, ratio] : value.items()) {
+    const double d = std::abs(std::log(std::stod(key)) - std::log(static_cast<double>(n)));
+    if (d < distance) {
+      distance = d;
+      best = ratio.get<double>();
+    }
+  }
+  return best;
+}
+
 std::vector<std::string> baseline_failures(const BenchResult& r, const nlohmann::json& b) {
   std::vector<std::string> failures;
   // max_exponent: one bound for every engine, or {engine: bound} (others unbounded).
@@ -287,9 +334,8 @@ std::vector<std::string> baseline_failures(const BenchResult& r, const nlohmann:
   // the engines named by the baseline file.
   for (const auto& [key, value] : b.items()) {
     const auto at = key.find("_over_");
-    if (at == std::string::npos || !value.is_number()) continue;
+    if (at == std::string::npos || !(value.is_number() || value.is_object())) continue;
     const std::string num = key.substr(0, at), den = key.substr(at + 6);
-    const double base = value.get<double>();
     const double tol = b.value("tolerance_fraction", 0.3);
     std::map<long long, double> top, bottom;
     for (const auto& p : r.points) {
@@ -299,6 +345,7 @@ std::vector<std::string> baseline_failures(const BenchResult& r, const nlohmann:
     for (const auto& [n, v] : top) {
       if (bottom.count(n) == 0) continue;
       const double ratio = v / bottom[n];
+      const double base = baseline_ratio_at(value, n);
       if (ratio < (1.0 - tol) * base)
         failures.push_back(fmt::format("N = {}: {} runs {:.2f}x {}, more than {:.0f}% below the baseline's {:.2f}x.",
                                        n, num, ratio, den, 100.0 * tol, base));
@@ -315,6 +362,9 @@ std::vector<std::string> check_against_baseline(const BenchResult& r, const nloh
     return baseline_failures(r, b);
   } catch (const nlohmann::json::exception& e) {
     throw SchemaError(fmt::format("{}: not a valid bench baseline ({}); see bench/README.md.", label, e.what()));
+  } catch (const std::logic_error&) {  // std::stod of a key that is not a number
+    throw SchemaError(fmt::format("{}: a ratio given per size must be keyed by particle counts, "
+                                  "e.g. {{\"1000\": 4.5}}; see bench/README.md.", label));
   }
 }
 

@@ -3,7 +3,7 @@
 // every engine at the same dt and skin with output off, loop time from each
 // engine's own timer, repeated; particle-steps/s, ratios to reference_dem and
 // the exponent of cost per step against N. The JSON it writes is documented
-// in bench/README.md (schema "dembench-bench" 1.0).
+// in bench/README.md (schema "dembench-bench" 1.1).
 #include <filesystem>
 #include <map>
 #include <string>
@@ -20,7 +20,9 @@ struct BenchOptions {
   std::vector<long long> sizes{1000, 4000, 16000, 64000};
   long long steps = 2000;
   int repeats = 3;
-  int threads = 1;
+  // Thread counts, each a row per engine that can use it ("ENGINE@Nt" for
+  // N > 1, whose ratio to reference is then the speed-up over one thread).
+  std::vector<int> threads{1};
   int ranks = 1;
   std::filesystem::path case_file;   // the tile: its state is replicated in x and z
   std::filesystem::path state_file;  // the tile's prepared state; empty: prepare it
@@ -30,7 +32,8 @@ struct BenchOptions {
 };
 
 struct BenchPoint {
-  std::string engine;
+  std::string engine;  // the row's label: ENGINE[:LAW][@Nt]
+  int threads = 1;
   long long n = 0;
   long long steps = 0;
   std::vector<double> loop_seconds;     // one per repeat

@@ -50,7 +50,10 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--sizes", a->options.sizes, "Target particle counts")->delimiter(',')->check(integer_in(1, 100'000'000));
   cmd->add_option("--steps", a->options.steps, "Time steps per run")->check(positive());
   cmd->add_option("--repeats", a->options.repeats, "Repeats per point (median reported)")->check(positive());
-  cmd->add_option("--threads", a->options.threads, "Threads per engine")->check(positive());
+  cmd->add_option("--threads", a->options.threads,
+                  "Comma-separated thread counts; each engine runs at every count it can use "
+                  "(rows ENGINE@Nt, whose 'vs ref' is the speed-up over one thread)")
+      ->delimiter(',')->check(positive());
   cmd->add_option("--ranks", a->options.ranks, "MPI ranks for LIGGGHTS")->check(positive());
   a->options.case_file = std::filesystem::path(DEMBENCH_SOURCE_DIR) / "cases/shear_quick.toml";
   cmd->add_option("--state", a->options.state_file,

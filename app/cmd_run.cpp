@@ -14,6 +14,7 @@
 #include "dembench/reference_prepare.hpp"
 #include "dembench/state_match.hpp"
 #include "dembench/trajectory.hpp"
+#include "dembench/validation/early_stop.hpp"
 #include "engine_log.hpp"
 #include "progress_line.hpp"
 
@@ -31,6 +32,19 @@ struct RunArgs {
   int timeout = 0;
   bool verbose = false;
 };
+
+// The early stop of a case with protocol.target_uncertainty, when the
+// engine declares it can stop early; otherwise the run goes to max_strain
+// and says why (the engine is asked, never named).
+std::shared_ptr<validation::EarlyStopMonitor> early_stop_for(const Case& c, const Engine& engine) {
+  if (c.kind != CaseKind::shear || c.shear.protocol.target_uncertainty.empty()) return nullptr;
+  if (!engine.capabilities().stops_early) {
+    fmt::print("protocol.target_uncertainty is not applied: engine '{}' cannot stop a run early, so it runs "
+               "to max_strain ({}).\n", engine.name(), c.shear.protocol.max_strain);
+    return nullptr;
+  }
+  return std::make_shared<validation::EarlyStopMonitor>(c);
+}
 
 void run_command(const RunArgs& a) {
   check_output_path(a.output, {a.case_file, a.state}, "run -o");
@@ -57,6 +71,8 @@ void run_command(const RunArgs& a) {
   o.work_dir = a.work_dir.empty() ? std::filesystem::path(a.output).replace_extension(".work")
                                   : std::filesystem::path(a.work_dir);
   o.progress = [&line](const Progress& p) { line(p); };
+  const auto monitor = early_stop_for(c, *engine);
+  o.stop_check = monitor;
   RunResult r;
   try {
     r = engine->run(c, state, a.output, o);
@@ -75,6 +91,11 @@ void run_command(const RunArgs& a) {
              "{:.3g} particle-steps/s\n",
              a.output, r.timing.steps, r.timing.dt, engine->name(), r.timing.threads,
              r.timing.ranks, r.timing.loop_seconds, rate);
+  if (!r.timing.end_reason.empty())
+    fmt::print("{}: production ended early: {}.\n", a.output, r.timing.end_reason);
+  else if (monitor)
+    fmt::print("{}: protocol.target_uncertainty was not met before max_strain; last check: {}\n", a.output,
+               monitor->reason());
 }
 }  // namespace
 

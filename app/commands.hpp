@@ -26,5 +26,6 @@ void register_report(CLI::App& app);
 void register_verify(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_campaign(CLI::App& app);
+void register_early_stop(CLI::App& app);
 
 }  // namespace dembench::cli

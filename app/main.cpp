@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   register_prepare(app);
   register_run(app);
   register_extract(app);
+  register_early_stop(app);
   register_report(app);
   register_campaign(app);
   register_verify(app);

@@ -1,6 +1,6 @@
 // Per-step cost of reference_dem (design §10) on the shear cell: one compacted
 // 10 d x 6 d x 15 d cell (acetate, E/100, P = 78 Pa), tiled periodically in
-// x and z to reach ~1e4 and ~1e5 particles, then sheared at U = 1 m/s from a
+// x and z to reach ~1e4, ~1e5 and ~8.5e5 particles, then sheared at U = 1 m/s from a
 // linear profile. Reported as particle-steps per second (counter
 // "particle_steps/s"). Threads: RDEM_BENCH_THREADS (default 1).
 #include <benchmark/benchmark.h>
@@ -151,8 +151,11 @@ void BM_NeighbourRebuild(benchmark::State& st) {
 // thousands and timed a bed sheared into dilation (0.3 contacts per
 // particle instead of 1.5).
 BENCHMARK(BM_FullStep)->Arg(1)->Arg(3)->Arg(9)->Iterations(1000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ContactKernel)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_NeighbourRebuild)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
+// Tiles 27 (about 8.5e5 particles): the size at which the working set is
+// far outside the last-level cache. 100 steps keep it to seconds.
+BENCHMARK(BM_FullStep)->Arg(27)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactKernel)->Arg(1)->Arg(3)->Arg(9)->Arg(27)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighbourRebuild)->Arg(1)->Arg(3)->Arg(9)->Arg(27)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FullStepYadeLaw)->Arg(1)->Arg(3)->Arg(9)->Iterations(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ContactKernelYadeLaw)->Arg(1)->Arg(3)->Arg(9)->Unit(benchmark::kMicrosecond);
 

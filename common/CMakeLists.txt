@@ -48,6 +48,7 @@ if(DEMBENCH_BUILD_TESTS)
     SOURCES
       tests/test_case_files.cpp
       tests/test_case_invalid.cpp
+      tests/test_case_early_stop.cpp
       tests/test_case_derived.cpp
       tests/test_campaign.cpp
       tests/test_trajectory.cpp

@@ -10,12 +10,16 @@ add_library(reference_dem
   src/shear_cell_build.cpp
   src/shear_protocol.cpp
   src/wall_forces.cpp
+  src/relaxation.cpp
 )
 add_library(reference_dem::reference_dem ALIAS reference_dem)
 target_include_directories(reference_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(reference_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 dembench_set_warnings(reference_dem)
+if(DEMBENCH_INJECT_SCALING_REGRESSION)
+  target_compile_definitions(reference_dem PRIVATE RDEM_INJECT_SCALING_REGRESSION=1)
+endif()
 # errno from sqrt is never read and floating-point traps are never enabled;
 # GCC needs to be told both before it vectorises the blocked force pass
 # (roots and divisions under a select). Neither changes a result.
@@ -32,5 +36,6 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_history.cpp
       tests/test_conservation.cpp
       tests/test_shear_build.cpp
+      tests/test_relaxation.cpp
     LIBS reference_dem::reference_dem)
 endif()

@@ -2,7 +2,8 @@
 # The README's test command: set up, build (warnings as errors), run every
 # test (labels unit, engine, physics), then the unit tests under ASan/UBSan,
 # a threaded reference_dem run under TSan and every fuzzer for 60 s
-# (docs/testing.md; DEMBENCH_SANITIZE=0 skips those). Pass ctest options
+# (docs/testing.md; DEMBENCH_SANITIZE=0 skips those), and the scaling gate
+# (scripts/scaling_gate.sh; DEMBENCH_SCALING_GATE=0 skips it). Pass ctest options
 # after it, e.g.
 #   scripts/test.sh -L unit
 set -euo pipefail
@@ -13,6 +14,11 @@ start=$(date +%s)
 cd "$root"
 ctest --preset ci -j 2 "$@"
 echo "test.sh: main suite done after $(( $(date +%s) - start )) s"
+# The scaling gate times engines, so it runs alone, after the tests
+# (bench/README.md); DEMBENCH_SCALING_GATE=0 skips it.
+if [ "${DEMBENCH_SCALING_GATE:-1}" != 0 ]; then
+  bash "$root/scripts/scaling_gate.sh" "$root/build/ci"
+fi
 if [ "${DEMBENCH_SANITIZE:-1}" != 0 ]; then
   bash "$root/scripts/sanitize.sh"
   bash "$root/scripts/fuzz.sh"

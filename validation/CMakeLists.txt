@@ -9,6 +9,8 @@ add_library(dembench_validation
   src/extract_health.cpp
   src/extract_segregation.cpp
   src/extract_stream.cpp
+  src/early_stop.cpp
+  src/early_stop_replay.cpp
   src/run_info.cpp
   src/observables_json.cpp
   src/fits.cpp

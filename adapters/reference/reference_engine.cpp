@@ -75,19 +75,30 @@ RunResult run_shear_case(const Case& c, const State& state, const RunPlan& plan,
   std::unique_ptr<TrajectoryWriter> writer;
   if (o.write_output) writer = std::make_unique<TrajectoryWriter>(out, header_for(c), state.box, state.particles);
   rdem::Hooks hooks = base_hooks(o, start);
+  // The early stop sees what the trajectory gets, as it gets it.
+  StopCheck* check = writer ? o.stop_check.get() : nullptr;
+  if (check) check->begin(header_for(c), state.box, state.particles);
   if (writer) {
     hooks.frame = [&](const rdem::Simulation& s) {
       const ContactList cl = reference::contacts_of(s);
-      writer->append_frame(reference::frame_of(s), plan.contacts ? &cl : nullptr);
+      const Frame f = reference::frame_of(s);
+      writer->append_frame(f, plan.contacts ? &cl : nullptr);
+      if (check) check->frame(f, plan.contacts ? &cl : nullptr);
     };
-    hooks.wall = [&](const rdem::Simulation& s) { writer->append_walls(reference::wall_sample_of(s)); };
+    hooks.wall = [&](const rdem::Simulation& s) {
+      const WallSample w = reference::wall_sample_of(s);
+      writer->append_walls(w);
+      if (check) check->walls(w);
+    };
   }
+  if (check) hooks.stop = [check](const rdem::Simulation&) { return check->stop(); };
   const auto setup_done = Clock::now();
   const rdem::ShearRunResult r = reference::translating_errors(
       [&] { return rdem::run_shear_stages(sim, reference::shear_stages(plan), hooks); });
   RunResult result;
   result.timing.steps = r.steps;
   result.timing.loop_seconds = r.loop_seconds;
+  if (r.end_reason == "stop_hook") result.timing.end_reason = check->reason();
   finish(result, writer.get(), out, plan.dt, o.threads, start, setup_done);
   return result;
 }
@@ -135,6 +146,7 @@ Capabilities reference_capabilities() {
   caps.max_ranks = 1;
   caps.max_threads = 256;  // rdem::Config::threads is clamped to 1..256
   caps.reference_baseline = true;
+  caps.stops_early = true;  // in process: RunOptions::stop_check is asked after each frame
   caps.contact_laws = {"liggghts", "yade"};  // its own (design §4) first; docs/contact_laws.md
   caps.case_kinds = {CaseKind::shear, CaseKind::collision};
   caps.gravity_modes = {GravityMode::modified, GravityMode::intruder_weight, GravityMode::full};

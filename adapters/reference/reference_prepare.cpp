@@ -8,11 +8,21 @@
 #include <cmath>
 
 #include "dembench/error.hpp"
+#include "rdem/relaxation.hpp"
 #include "reference_mapping.hpp"
 
 namespace dembench {
 
 namespace {
+
+// The compaction's time step over the case's: the case's dt resolves
+// impacts at the driving speed between the stiffest materials in use (the
+// rare steel-steel pair) in 50 steps; the piston's impacts are no faster.
+constexpr double kCompactionDtFactor = 5.0;
+// Slow periods of undamped ringing after the piston's first rebound: with
+// 10 the quick cell's packing fraction matched the undamped 2 s ring-down
+// over six seeds, and 30 changed it by less than 0.0002.
+constexpr double kCompactionRingPeriods = 10.0;
 
 rdem::ShearCellSpec shear_cell_spec(const Case& c) {
   using namespace reference;
@@ -43,9 +53,25 @@ rdem::ShearCellSpec shear_cell_spec(const Case& c) {
   return spec;
 }
 
-rdem::CompactionSpec compaction_spec(const ShearCase& sc, const DerivedQuantities& q,
-                                     double h_loose, double bed_height) {
+// The bed's slowest mode, which the damped relaxation is tuned to.
+double slow_mode_frequency(const Case& c, const rdem::ShearCellSpec& spec, double load) {
+  rdem::BedColumn column;
+  column.material = reference::materials(c).at(static_cast<std::size_t>(spec.bed_material));
+  column.radius = spec.mean_radius;
+  column.density = spec.bed_density;
+  column.pressure = load / (spec.lx * spec.lz);
+  column.height = spec.bed_height;
+  return rdem::bed_compression_frequency(column);
+}
+
+rdem::CompactionSpec compaction_spec(const Case& c, const rdem::ShearCellSpec& spec,
+                                     const DerivedQuantities& q, double h_loose) {
+  const ShearCase& sc = c.shear;
+  const double bed_height = spec.bed_height;
   rdem::CompactionSpec cs;
+  cs.slow_mode_frequency = slow_mode_frequency(c, spec, q.load);
+  cs.fast_dt_factor = kCompactionDtFactor;
+  cs.ring_periods = kCompactionRingPeriods;
   cs.load = q.load;
   cs.wall_mass = q.top_wall_mass;
   cs.max_time = sc.protocol.compaction_max_time;
@@ -109,7 +135,6 @@ State prepare_shear_state(const Case& c, const ProgressCallback& progress, int t
     throw CaseError({{c.source_path.string(), 0, "case.kind",
                       "only a shear case has a shared initial state to prepare."}});
   using namespace reference;
-  const auto& sc = c.shear;
   const DerivedQuantities q = derive(c);
   const rdem::ShearCellSpec spec = shear_cell_spec(c);
 
@@ -117,7 +142,7 @@ State prepare_shear_state(const Case& c, const ProgressCallback& progress, int t
     const auto loose = rdem::build_loose_shear_cell(spec);
     rdem::Simulation sim(shear_config(c, threads), loose);
     const double h_loose = rdem::measure_gap(sim).h();
-    const rdem::CompactionSpec cs = compaction_spec(sc, q, h_loose, spec.bed_height);
+    const rdem::CompactionSpec cs = compaction_spec(c, spec, q, h_loose);
     rdem::Hooks hooks;
     if (progress) hooks.progress = [&](const rdem::ProgressInfo& p) { progress(progress_of(p)); };
     const rdem::CompactionResult res = rdem::compact(sim, cs, hooks);

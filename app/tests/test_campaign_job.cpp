@@ -50,3 +50,19 @@ TEST(Extension, TheLengthenedCaseKeepsEverythingElse) {
   EXPECT_EQ(longer.shear.geometry.box_x, c.shear.geometry.box_x);
   EXPECT_NE(longer.sha256(), c.sha256());
 }
+
+// An early stop's min_strain (docs/design.md §7) moves with the pre-shear:
+// left where it was, it would fall inside the lengthened pre-shear, and the
+// lengthened case would be refused.
+TEST(Extension, TheEarlyStopsMinStrainMovesWithThePreshear) {
+  const Case tiny = load_case(fs::path(DEMBENCH_SOURCE_DIR) / "app/tests/data/tiny_base.toml");
+  std::string text = tiny.source_text;
+  const std::string key = "max_strain = 4.0\n";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), key + "min_strain = 1.0\ntarget_uncertainty = { mu_eff = 0.05 }\n");
+  const Case c = parse_case(text, "tiny_early_stop");
+  const std::string longer_text = cli::lengthened_case_text(c.source_text, c.shear.protocol, 2.0);
+  const Case longer = parse_case(longer_text, "lengthened");
+  EXPECT_DOUBLE_EQ(longer.shear.protocol.min_strain, 3.0);
+  EXPECT_DOUBLE_EQ(longer.shear.protocol.target_uncertainty.at("mu_eff"), 0.05);
+}

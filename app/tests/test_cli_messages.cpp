@@ -66,7 +66,7 @@ TEST(CliMessages, HelpListsCommandsInTheOrderANewUserNeedsThem) {
   const auto help = dembench::capture_output({DEMBENCH_EXE, "--help"});
   ASSERT_TRUE(help.has_value());
   const std::vector<std::string> want{"engines", "check-case", "prepare", "run", "extract",
-                                      "report", "campaign", "verify", "bench"};
+                                      "early-stop", "report", "campaign", "verify", "bench"};
   EXPECT_EQ(listed_commands(*help), want) << *help;
 }
 

@@ -2,7 +2,9 @@
 // every read goes through Section so unknown, missing and mistyped keys are
 // all reported together with their lines.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -108,6 +110,29 @@ void read_shear_time(detail::ParseContext& ctx, Section& root, double d, TimeSte
   s.finish();
 }
 
+// protocol.target_uncertainty = { name = relative target, ... }: an
+// unknown name is reported with every allowed one, not just the closest.
+void read_target_uncertainty(detail::ParseContext& ctx, Section& protocol, Protocol& p) {
+  const std::string key = protocol.full("target_uncertainty");
+  const toml::table* t = protocol.table("target_uncertainty", false);
+  if (t == nullptr) return;
+  Section s(ctx, t, key, line_of(*t));
+  const auto& allowed = early_stop_observables();
+  for (const auto& [name, node] : *t) {
+    const std::string n(name.str());
+    if (std::find(allowed.begin(), allowed.end(), n) != allowed.end()) continue;
+    s.known(n);
+    ctx.add(line_of(node), key + "." + n,
+            fmt::format("'{}' is not an observable the early stop can target; the allowed names are {}.", n,
+                        fmt::format("'{}'", fmt::join(allowed, "', '"))));
+  }
+  for (const auto& n : allowed)
+    if (const auto v = s.number(n, false, detail::positive())) p.target_uncertainty[n] = *v;
+  if (t->empty())
+    ctx.add(line_of(*t), key, "is empty; name at least one observable, or remove the key to run to max_strain.");
+  s.finish();
+}
+
 void read_shear_protocol(detail::ParseContext& ctx, Section& root, double d, Protocol& p) {
   Section s = optional_section(ctx, root, "protocol");
   p.seed = static_cast<std::uint64_t>(s.integer("seed", false, detail::non_negative()).value_or(1));
@@ -119,6 +144,12 @@ void read_shear_protocol(detail::ParseContext& ctx, Section& root, double d, Pro
   p.max_preshear_strain = s.number_or("max_preshear_strain", p.max_preshear_strain,
                                       detail::non_negative());
   p.stop_intruder_distance = d * s.number_or("stop_intruder_distance_d", 2.0, detail::non_negative());
+  read_target_uncertainty(ctx, s, p);
+  // Default: a quarter of the production, so that the stationarity test
+  // and the block errors have something to judge before the first stop.
+  p.min_strain = s.number_or("min_strain", p.preshear_strain + 0.25 * std::max(0.0, p.max_strain - p.preshear_strain),
+                             detail::non_negative());
+  p.check_interval_strain = s.number_or("check_interval_strain", 0.5, detail::positive());
   s.finish();
 }
 
@@ -201,6 +232,13 @@ void read_collision(detail::ParseContext& ctx, Section& root, Case& c) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& early_stop_observables() {
+  static const std::vector<std::string> names = {
+      "segregation_velocity", "segregation_velocity_dimless", "mu_eff", "packing_fraction",
+      "coordination_number", "shear_rate", "pressure", "shear_stress", "inertia_number"};
+  return names;
+}
 
 Case parse_case(const std::string& text, const std::string& file_label) {
   detail::ParseContext ctx;

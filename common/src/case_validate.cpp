@@ -128,6 +128,21 @@ void check_interval(ParseContext& ctx, const std::string& key, double interval, 
                         "accepts.", interval, steps, dt, kMaxSteps));
 }
 
+// The early stop's strains (docs/design.md §7) mean nothing without a
+// target, and must lie in the production.
+void validate_early_stop(const Protocol& p, ParseContext& ctx) {
+  for (const char* key : {"protocol.min_strain", "protocol.check_interval_strain"}) {
+    const int line = ctx.line_of(key);
+    if (line != 0 && p.target_uncertainty.empty())
+      ctx.add(line, key, "has no effect without protocol.target_uncertainty; set the targets or remove it.");
+  }
+  if (p.target_uncertainty.empty()) return;
+  if (p.min_strain < p.preshear_strain || p.min_strain > p.max_strain)
+    ctx.add(ctx.line_of("protocol.min_strain"), "protocol.min_strain",
+            fmt::format("the early stop's minimum strain ({}) must lie between the pre-shear strain ({}) and "
+                        "max_strain ({}).", p.min_strain, p.preshear_strain, p.max_strain));
+}
+
 void validate_shear(const Case& c, ParseContext& ctx) {
   const auto& sc = c.shear;
   check_material(c, ctx, "particles.bed", sc.particles.bed_material);
@@ -175,6 +190,7 @@ void validate_shear(const Case& c, ParseContext& ctx) {
     ctx.add(ctx.line_of("protocol.max_preshear_strain"), "protocol.max_preshear_strain",
             fmt::format("the most the pre-shear may be extended to ({}) is below the pre-shear "
                         "itself ({}).", sc.protocol.max_preshear_strain, sc.protocol.preshear_strain));
+  validate_early_stop(sc.protocol, ctx);
 }
 
 void validate_collision(const Case& c, ParseContext& ctx) {

@@ -275,6 +275,7 @@ Timing TrajectoryReader::timing() const {
   t.startup_seconds = h5::read_attr_double(g.get(), "startup_seconds", m.where, obj);
   t.threads = static_cast<int>(h5::read_attr_int64(g.get(), "threads", m.where, obj));
   t.ranks = static_cast<int>(h5::read_attr_int64(g.get(), "ranks", m.where, obj));
+  if (H5Aexists(g.get(), "end_reason") > 0) t.end_reason = h5::read_attr_string(g.get(), "end_reason", m.where, obj);
   return t;
 }
 

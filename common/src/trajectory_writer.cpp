@@ -252,6 +252,7 @@ void TrajectoryWriter::close() {
     h5::write_attr_double(g.get(), "startup_seconds", m.timing.startup_seconds, w);
     h5::write_attr_int64(g.get(), "threads", m.timing.threads, w);
     h5::write_attr_int64(g.get(), "ranks", m.timing.ranks, w);
+    if (!m.timing.end_reason.empty()) h5::write_attr_string(g.get(), "end_reason", m.timing.end_reason, w);
   }
   for (auto* h : {&m.time, &m.position, &m.velocity, &m.angvel, &m.offset, &m.pair, &m.overlap,
                   &m.fnormal, &m.ftangential, &m.wtime, &m.wtop, &m.wtopf, &m.wbotf, &m.frames,

@@ -69,7 +69,7 @@ template <bool UpdateHistory, bool Record>
 // of the touching bits and threads never share one. Returns the blow-up flag.
 template <bool Yade, bool Record, bool UpdateHistory>
 [[gnu::always_inline]] inline int pass_blocks(const PassData& d, std::uint64_t* touching,
-                                              const LawConstants& lc, std::int64_t begin,
+                                              const LawConstants& lc, bool prefetch, std::int64_t begin,
                                               std::int64_t end, const std::int32_t* input_of_slot,
                                               std::vector<ContactRecord>* records) {
   ContactBlock b;
@@ -79,6 +79,7 @@ template <bool Yade, bool Record, bool UpdateHistory>
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
     for (int w = 0; w < words; ++w) b.was[w] = touching[(k0 >> 6) + w];
+    if (prefetch) force::prefetch_neighbours(d, k0 + kBlock, std::min<std::int64_t>(end, k0 + 2 * kBlock));
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -121,9 +122,9 @@ template <bool Yade, bool Record, bool UpdateHistory>
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
 template <bool Yade, bool Record, bool UpdateHistory>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
-    const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
+    const PassData& d, std::uint64_t* touching, const LawConstants& lc, bool prefetch, std::int64_t begin,
     std::int64_t end, const std::int32_t* input_of_slot, std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input_of_slot, records);
 }
 
 bool cpu_has_avx512() {
@@ -138,11 +139,25 @@ bool cpu_has_avx512() {
 #endif
 
 template <bool Yade, bool Record, bool UpdateHistory>
-int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
+int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc, bool prefetch,
                        std::int64_t begin, std::int64_t end, const std::int32_t* input_of_slot,
                        std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input_of_slot, records);
 }
+
+#if RDEM_INJECT_SCALING_REGRESSION
+// The scaling gate's test regression (DEMBENCH_INJECT_SCALING_REGRESSION): a
+// dependent chain of N^1.5 / 2 multiply-adds, which the compiler cannot
+// drop, about as long as the whole step at 1e3 particles and three times it at 1e5.
+void injected_superlinear_cost(std::size_t n) {
+  const auto count = static_cast<long long>(0.5 * static_cast<double>(n) * std::sqrt(static_cast<double>(n)));
+  double x = 1.0;
+  for (long long k = 0; k < count; ++k) {
+    x = x * 0.999999 + 1e-6;
+    asm volatile("" : "+x"(x));  // the compiler may neither drop nor shorten the chain
+  }
+}
+#endif
 
 }  // namespace
 
@@ -169,13 +184,14 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
+  const bool prefetch = pos_.size() >= cfg_.prefetch_above;
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
-    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input, records);
     return;
   }
 #endif
-  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input, records);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
@@ -248,6 +264,9 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
       for (const auto& r : thread_records_) contacts_.insert(contacts_.end(), r.begin(), r.end());
   }
   if (bad) report_blow_up();
+#if RDEM_INJECT_SCALING_REGRESSION
+  injected_superlinear_cost(n);
+#endif
 }
 
 void Simulation::report_blow_up() {

@@ -60,6 +60,19 @@ struct PassData {
   detail::Periodic box;
 };
 
+// The records a later block's neighbours will read (their positions in the
+// filter, their motion and loads if in contact), asked for a block ahead so
+// that their misses overlap this block's work. The rows' own records stream
+// in order, which the hardware prefetches by itself.
+inline void prefetch_neighbours(const PassData& d, std::int64_t begin, std::int64_t end) {
+  for (std::int64_t k = begin; k < end; ++k) {
+    const std::int32_t j = d.ent[k].j;
+    __builtin_prefetch(&d.pos[j]);
+    __builtin_prefetch(&d.mot[j]);
+    __builtin_prefetch(&d.loads[j], 1);
+  }
+}
+
 inline bool was_touching(const ContactBlock& b, int q) { return (b.was[q >> 6] >> (q & 63)) & 1U; }
 
 // Stage 3's first and last parts, the same for every law. The geometry of

@@ -85,14 +85,16 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   sorted_.resize(static_cast<std::size_t>(p.n));
-  std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+  std::vector<std::int32_t>& fill = scratch_;
+  fill.assign(start_.begin(), start_.end() - 1);
   for (std::int32_t i = 0; i < p.n; ++i) {
     sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)])]++)] = i;
   }
 }
 
 void CellGrid::follow_sort() {
-  std::vector<std::int32_t> cells(cell_of_.size());
+  std::vector<std::int32_t>& cells = scratch_;
+  cells.resize(cell_of_.size());
   for (std::size_t k = 0; k < cells.size(); ++k)
     cells[k] = cell_of_[static_cast<std::size_t>(sorted_[k])];
   cell_of_.swap(cells);

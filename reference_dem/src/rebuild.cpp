@@ -11,21 +11,15 @@
 namespace rdem {
 namespace {
 
-// v[k] = v[order[k]] for any vector type, through a reusable buffer.
+// v[k] = v[order[k]] for any vector type, through a buffer kept by the
+// caller: after the swap it holds v's old storage, ready for the next call.
 template <class V>
 void apply_order(V& v, const std::vector<std::int32_t>& order, V& tmp) {
-  using T = typename V::value_type;
-  if (tmp.size() != v.size()) tmp.assign(v.size(), T{});
-  T* dst = tmp.data();
-  const T* src = v.data();
+  tmp.resize(v.size());
+  auto* dst = tmp.data();
+  const auto* src = v.data();
   for (std::size_t k = 0; k < order.size(); ++k) dst[k] = src[static_cast<std::size_t>(order[k])];
   v.swap(tmp);
-}
-
-template <class V>
-void apply_order(V& v, const std::vector<std::int32_t>& order) {
-  V tmp;
-  apply_order(v, order, tmp);
 }
 
 double wrap(double v, double l) {
@@ -36,15 +30,15 @@ double wrap(double v, double l) {
 }  // namespace
 
 void Simulation::permute(const std::vector<std::int32_t>& order) {
-  apply_order(pos_, order);
-  apply_order(mot_, order);
-  apply_order(load_, order);
-  apply_order(mass_, order);
-  std::vector<std::uint8_t> tmp8;
-  apply_order(mat_, order, tmp8);
-  apply_order(group_, order, tmp8);
-  apply_order(intruder_, order, tmp8);
-  apply_order(input_of_slot_, order);
+  RebuildScratch& t = scratch_;
+  apply_order(pos_, order, t.pos);
+  apply_order(mot_, order, t.mot);
+  apply_order(load_, order, t.load);
+  apply_order(mass_, order, t.real);
+  apply_order(mat_, order, t.byte);
+  apply_order(group_, order, t.byte);
+  apply_order(intruder_, order, t.byte);
+  apply_order(input_of_slot_, order, t.index);
   for (std::size_t k = 0; k < order.size(); ++k)
     slot_of_input_[static_cast<std::size_t>(input_of_slot_[k])] = static_cast<std::int32_t>(k);
   refresh_derived_arrays();
@@ -59,15 +53,10 @@ void Simulation::rebuild() {
     if (cfg_.periodic_x) p.x = wrap(p.x, cfg_.lx);
     if (cfg_.periodic_z) p.z = wrap(p.z, cfg_.lz);
   }
-  struct Carried {
-    std::int32_t a, b;
-    std::array<double, 3> s;
-    ShearSpring n;  // the last normal, where the law keeps it
-  };
   const bool normals = cfg_.law == ContactLaw::yade;
-  std::vector<Carried> carried;
+  std::vector<CarriedContact>& carried = scratch_.carried;
+  carried.clear();
   if (list_.offset.size() == pos_.size() + 1) {
-    carried.reserve(list_.entries.size());
     for (std::size_t k = 0; k < list_.entries.size(); ++k) {
       if (!list_.in_contact(k)) continue;
       const NeighborEntry& e = list_.entries[k];

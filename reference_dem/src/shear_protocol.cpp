@@ -72,6 +72,144 @@ Gap measure_gap(const Simulation& sim) {
   return Gap{lo + r_lo, hi - r_hi};
 }
 
+namespace {
+
+// Kinetic energy of everything that moves: free particles and the top wall.
+double moving_energy(const Simulation& sim) {
+  const double vw = sim.top_wall_velocity_y();
+  return sim.kinetic_energy() + 0.5 * sim.top_wall_mass() * vw * vw;
+}
+
+// The undamped protocol: ring down on the contacts' damping alone.
+void ring_down(Simulation& sim, const CompactionSpec& spec, long long chunk, ProgressTicker& ticker,
+               CompactionResult& res) {
+  const auto max_steps = static_cast<long long>(std::ceil(spec.max_time / sim.config().dt));
+  const double t0 = sim.time();
+  while (res.steps < max_steps) {
+    const long long n = std::min(chunk, max_steps - res.steps);
+    timed_steps(sim, n, false, res.loop_seconds);
+    res.steps += n;
+    res.kinetic_energy = moving_energy(sim);
+    ticker.tick(sim.time() - t0, res.steps);
+    // The loose packing starts at rest too: only count after min_time.
+    if (res.kinetic_energy < spec.ke_threshold && sim.time() - t0 >= spec.min_time) {
+      res.converged = true;
+      break;
+    }
+  }
+}
+
+// The damped protocol's stages over one clock and one time limit.
+class DampedCompaction {
+ public:
+  DampedCompaction(Simulation& sim, const CompactionSpec& spec, long long chunk, ProgressTicker& ticker,
+                   CompactionResult& res)
+      : sim_(sim), spec_(spec), chunk_(chunk), ticker_(ticker), res_(res), t0_(sim.time()),
+        dt_(sim.config().dt), gamma_(2.0 * spec.slow_mode_frequency) {}
+
+  void run() {
+    sim_.set_time_step(dt_ * std::max(1.0, spec_.fast_dt_factor));
+    const bool fell = fall();
+    res_.piston_steps = res_.steps;
+    // A first rebound can come off a bed not yet jammed everywhere, and
+    // damping would then leave it to crawl denser for seconds.
+    if (fell) settle(true);
+    sim_.set_time_step(dt_);
+    // A quarter period of the slow mode: long enough for a bed out of
+    // balance to turn its stored energy into motion that the check sees.
+    const auto verify = std::max(chunk_, static_cast<long long>(std::ceil(
+                                             0.5 * std::acos(-1.0) / spec_.slow_mode_frequency / dt_)));
+    while (fell && steps_left() > 0) {
+      advance(std::min(verify, steps_left()), 0.0);
+      res_.kinetic_energy = moving_energy(sim_);
+      if (res_.kinetic_energy < spec_.ke_threshold) {
+        res_.converged = true;
+        break;
+      }
+      settle(false);
+    }
+    res_.kinetic_energy = moving_energy(sim_);
+  }
+
+ private:
+  long long steps_left() const {
+    const double left = t0_ + spec_.max_time - sim_.time();
+    return left > 0.0 ? static_cast<long long>(std::ceil(left / sim_.config().dt)) : 0;
+  }
+
+  // n steps, with the velocities decaying at rate gamma (0: none) in
+  // exact exponential steps every few steps, cheap beside the force pass.
+  void advance(long long n, double gamma) {
+    constexpr long long every = 4;
+    const double factor = std::exp(-gamma * static_cast<double>(every) * sim_.config().dt);
+    const auto t_start = Clock::now();
+    for (long long k = 0; k < n; ++k) {
+      sim_.step(false);
+      if (gamma > 0.0 && (k + 1) % every == 0) sim_.damp_motion(factor);
+    }
+    res_.loop_seconds += seconds_since(t_start);
+    res_.steps += n;
+    if (gamma > 0.0) res_.damped_steps += n;
+    ticker_.tick(sim_.time() - t0_, res_.steps);
+  }
+
+  // Undamped until the piston first moves up again, not before min_time:
+  // damping earlier would brake the piston and change how the bed packs.
+  bool fall() {
+    const long long n = std::max(1LL, chunk_ / 20);
+    bool moved_down = false;
+    while (steps_left() > 0) {
+      advance(std::min(n, steps_left()), 0.0);
+      const double vy = sim_.top_wall_velocity_y();
+      if (vy < 0.0) moved_down = true;
+      else if (moved_down && sim_.time() - t0_ >= spec_.min_time) return true;
+    }
+    return false;
+  }
+
+  // Steps in `periods` periods of the slow mode at the current time step.
+  long long slow_periods(double periods) const {
+    const double t = periods * 2.0 * std::acos(-1.0) / spec_.slow_mode_frequency;
+    return std::min(steps_left(), static_cast<long long>(std::ceil(t / sim_.config().dt)));
+  }
+
+  // Rings undamped for ring_periods (if asked), then relaxes. A relaxation
+  // that cannot bring the energy down within its budget has part of the bed
+  // still creeping under the damping: it rings again, and undamped that
+  // part collapses in a few bounces instead of crawling.
+  void settle(bool ring_first) {
+    bool ring = ring_first;
+    while (steps_left() > 0) {
+      if (ring) advance(slow_periods(spec_.ring_periods), 0.0);
+      if (relax()) return;
+      ring = true;
+    }
+  }
+
+  // Damped, for at most 10 slow periods, until the kinetic energy is a
+  // tenth of the threshold: a margin, or the undamped check that follows
+  // finds the residual imbalance's motion just above it, again and again.
+  bool relax() {
+    const long long budget = slow_periods(10.0);
+    for (long long done = 0; done < budget && steps_left() > 0;) {
+      const long long n = std::min({chunk_, steps_left(), budget - done});
+      advance(n, gamma_);
+      done += n;
+      if (moving_energy(sim_) < 0.1 * spec_.ke_threshold) return true;
+    }
+    return false;
+  }
+
+  Simulation& sim_;
+  const CompactionSpec& spec_;
+  long long chunk_;
+  ProgressTicker& ticker_;
+  CompactionResult& res_;
+  double t0_, dt_, gamma_;
+};
+
+}  // namespace
+
 CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hooks& hooks) {
   sim.set_gravity(Gravity{});
   sim.set_top_wall(TopWallMode::free_y, 0.0);
@@ -80,24 +218,11 @@ CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hook
   const double dt = sim.config().dt;
   const auto chunk = static_cast<long long>(
       std::max(1.0, spec.check_interval > 0.0 ? std::round(spec.check_interval / dt) : 200.0));
-  const auto max_steps = static_cast<long long>(std::ceil(spec.max_time / dt));
   CompactionResult res;
   ProgressTicker ticker(hooks, "compaction", spec.max_time);
   const double t0 = sim.time();
-  while (res.steps < max_steps) {
-    const long long n = std::min(chunk, max_steps - res.steps);
-    timed_steps(sim, n, false, res.loop_seconds);
-    res.steps += n;
-    const double vw = sim.top_wall_velocity_y();
-    const double ke = sim.kinetic_energy() + 0.5 * sim.top_wall_mass() * vw * vw;
-    res.kinetic_energy = ke;
-    ticker.tick(sim.time() - t0, res.steps);
-    // The loose packing starts at rest too: only count after min_time.
-    if (ke < spec.ke_threshold && sim.time() - t0 >= spec.min_time) {
-      res.converged = true;
-      break;
-    }
-  }
+  if (spec.slow_mode_frequency > 0.0) DampedCompaction(sim, spec, chunk, ticker, res).run();
+  else ring_down(sim, spec, chunk, ticker, res);
   res.time = sim.time() - t0;
   ticker.tick(res.time, res.steps, true);
   return res;
@@ -205,6 +330,10 @@ ShearRunResult run_shear_stages(Simulation& sim, const ShearStages& st, const Ho
     ticker.tick(sim.time() - res.production_start, done);
     if (st.stop_enabled && !intruders.empty() && intruder_below(sim, intruders, st.stop_height)) {
       res.end_reason = "intruder_reached_bottom";
+      break;
+    }
+    if (frame_due && hooks.stop && hooks.stop(sim)) {
+      res.end_reason = "stop_hook";
       break;
     }
   }

@@ -139,18 +139,42 @@ TEST(Conservation, ThreadedRunsAreBitIdenticalAtAFixedThreadCount) {
   EXPECT_EQ(run(), run());
 }
 
+// 2000 steps of a dense block (contacts recorded every 100) under `c`: what
+// a change that must not touch the numbers is compared on.
+auto dense_run(const Config& c) {
+  Simulation sim(c, dense_block(true, 7));
+  sim.setup();
+  for (int k = 0; k < 2000; ++k) sim.step(k % 100 == 0);
+  return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
+}
+
 // The AVX-512 copy of the force pass must not change a single bit.
 TEST(Conservation, WideVectorsGiveTheSameNumbers) {
   if (!Simulation::wide_vectors_available()) GTEST_SKIP() << "this CPU or build has no AVX-512 pass";
   auto run = [](bool wide) {
     Config c = periodic_config(0.7, 0.5);
     c.wide_vectors = wide;
-    Simulation sim(c, dense_block(true, 7));
-    sim.setup();
-    for (int k = 0; k < 2000; ++k) sim.step(k % 100 == 0);
-    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
+    return dense_run(c);
   };
   EXPECT_EQ(run(true), run(false));
+}
+
+// Prefetching the neighbours' records (Config::prefetch_above) is timing
+// only: with it on from the first particle or never, in either copy of the
+// pass, a dense block moves the same to the bit, rebuilds included.
+TEST(Conservation, PrefetchingChangesNoBit) {
+  auto run = [](bool prefetch, bool wide) {
+    Config c = periodic_config(0.7, 0.5);
+    c.prefetch_above = prefetch ? 0 : static_cast<std::size_t>(-1);
+    c.wide_vectors = wide;
+    return dense_run(c);
+  };
+  const auto reference = run(false, false);
+  EXPECT_GT(std::get<3>(reference), 2);  // the history crossed rebuilds
+  EXPECT_EQ(run(true, false), reference);
+  if (Simulation::wide_vectors_available()) {
+    EXPECT_EQ(run(true, true), reference);
+  }
 }
 
 // The same guarantees under YADE's law: e = 1 and mu = 0 leave its normal

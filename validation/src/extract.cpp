@@ -240,13 +240,11 @@ Observables extract(const Trajectory& t, const RunInfo& info, const ExtractOptio
 
 namespace detail {
 
-Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunInfo& info,
-                           const ExtractOptions& opt, bool have_contacts) {
-  const std::string label = info.source.empty() ? std::string("the trajectory") : info.source;
-  if (frames.size() == 0) throw Error(fmt::format("{} has no frames: nothing to extract.", label));
+Observables begin_extract(const Trajectory& t, const RunInfo& info, const std::string& label,
+                          Groups& g) {
   Observables o;
   o.run = info;
-  const Groups g = group_particles(t.particles);
+  g = group_particles(t.particles);
   if (g.bed.empty()) throw Error(fmt::format("{} has no bed particles.", label));
   if (g.bottom.empty())
     throw Error(fmt::format("{} has no bottom wall particles (kind wall_bottom): every height the "
@@ -257,18 +255,19 @@ Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunIn
                             o.run.diameter));
   if (!(o.run.lx > 0.0 && o.run.lz > 0.0))
     throw Error(fmt::format("{}: the box size Lx, Lz is not positive.", label));
-  const double area = o.run.lx * o.run.lz;
-  const FrameContext ctx{t, frames, o.run, opt, g, label, o.run.diameter, o.run.lx, o.run.lz,
-                         have_contacts};
+  return o;
+}
 
+void finish_extract(const FrameContext& ctx, FrameSeries fs, Observables& o) {
+  const Trajectory& t = ctx.t;
+  const ExtractOptions& opt = ctx.opt;
+  const double area = o.run.lx * o.run.lz;
   SteadyWindow& win = o.window;
-  win.stage_start = opt.t_start ? *opt.t_start : info.preshear_time;
-  FrameSeries fs = frame_series(ctx, win.stage_start, win);
   if (fs.time.size() < 2)
     throw Error(fmt::format(
         "{}: only {} frame(s) after the pre-shear stage (t >= {} s); the steady window needs "
         "at least 2.",
-        label, fs.time.size(), win.stage_start));
+        ctx.label, fs.time.size(), win.stage_start));
   const double t_last = fs.time.back();
   win.t_start = steady_start(fs, wall_series(t, area, win.stage_start, t_last), opt, win);
   win.t_end = t_last;
@@ -278,11 +277,28 @@ Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunIn
   win.frames = static_cast<long long>(fs.time.size());
   win.wall_samples = static_cast<long long>(ws.time.size());
 
-  add_frame_values(fs, have_contacts, o);
+  add_frame_values(fs, ctx.have_contacts, o);
   add_wall_values(ws, o);
   add_dimensionless(o, o.run.diameter);
   add_segregation(ctx, fs, o);
-  o.health = judge_health(o, fs, ws, gravitational_load(t, g, o.run) / area, opt);
+  o.health = judge_health(o, fs, ws, gravitational_load(t, ctx.groups, o.run) / area, opt);
+  // A run that stopped early says so (Timing::end_reason): its window ends
+  // where the run did, and the report must say why.
+  if (win.end_reason == "end of trajectory" && !t.timing.end_reason.empty())
+    win.end_reason = t.timing.end_reason;
+}
+
+Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunInfo& info,
+                           const ExtractOptions& opt, bool have_contacts) {
+  const std::string label = info.source.empty() ? std::string("the trajectory") : info.source;
+  if (frames.size() == 0) throw Error(fmt::format("{} has no frames: nothing to extract.", label));
+  Groups g;
+  Observables o = begin_extract(t, info, label, g);
+  const FrameContext ctx{t, frames, o.run, opt, g, label, o.run.diameter, o.run.lx, o.run.lz,
+                         have_contacts};
+  o.window.stage_start = opt.t_start ? *opt.t_start : info.preshear_time;
+  FrameSeries fs = frame_series(ctx, o.window.stage_start, o.window);
+  finish_extract(ctx, std::move(fs), o);
   return o;
 }
 

@@ -183,56 +183,63 @@ std::vector<double> FrameSeries::gap() const {
   return g;
 }
 
-FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) {
-  const Trajectory& t = c.t;
+FrameSeriesBuilder::FrameSeriesBuilder(const FrameContext& c, double from)
+    : c_(c), from_(from), ys_(c.t.particles.size()), contacts_of_(c.t.particles.size(), 0) {}
+
+bool FrameSeriesBuilder::add(std::size_t fi, FrameSeries& fs, SteadyWindow& win) {
+  const Trajectory& t = c_.t;
   const auto& rad = t.particles.radius;
-  const double stop_distance = c.opt.stop_intruder_distance_d * c.d;
-  const std::size_t n = t.particles.size();
-  FrameSeries fs;
-  std::vector<double> ys(n);
-  std::vector<int> contacts_of(n, 0);
-  win.end_reason = "end of trajectory";
-  for (std::size_t fi = 0; fi < c.frames.size(); ++fi) {
-    // Frames before the window are not read at all.
-    const double time = c.frames.time(fi);
-    if (time < from) continue;
-    if (c.opt.t_end && time > *c.opt.t_end) {
-      win.end_reason = "requested";
-      break;
-    }
-    const Frame& f = c.frames.frame(fi);
-    const double bottom = surface(f, c.groups.bottom, rad, 1.0);  // extract() requires the wall
-    const double top = c.groups.top.empty() ? top_from_walls(t, f.time) : surface(f, c.groups.top, rad, -1.0);
-    double clearance = kNaN;
-    for (auto i : c.groups.intruder) {
-      const double cl = f.position[i].y() - rad[i] - bottom;
-      clearance = std::isnan(clearance) ? cl : std::min(clearance, cl);
-    }
-    if (!fs.time.empty() && std::isfinite(clearance) && clearance < stop_distance) {
-      win.end_reason = "intruder near bottom wall";
-      break;
-    }
-    const Region r = central_region(c, f.time, bottom, top);
-    const Bins bins = velocity_bins(c, f, r);
-    fs.frame.push_back(fi);
-    fs.time.push_back(f.time);
-    fs.bottom.push_back(bottom);
-    fs.top.push_back(top);
-    fs.shear_rate.push_back(profile_slope(bins, 0, r.bins));
-    fs.intruder_clearance.push_back(clearance);
-    for (auto i : c.groups.intruder) fs.intruder_y.push_back(f.position[i].y());
-    if (c.info.full_gravity && !c.groups.intruder.empty())
-      fs.shear_rate_local.push_back(local_slope(c, f, r, bins));
-    // Every sphere (walls' fins included where they reach in): the slab
-    // volume is exact.
-    for (std::size_t i = 0; i < n; ++i) ys[i] = f.position[i].y();
-    fs.phi.push_back(slab_packing_fraction(ys, rad, r.a, r.b, c.lx, c.lz));
-    if (c.have_contacts) {
-      double overlap = 0.0;
-      fs.z.push_back(coordination(c, fi, f, r, contacts_of, overlap));
-      fs.max_overlap.push_back(overlap / c.d);
-    }
+  if (ended_) return false;
+  // Frames before the window are not read at all.
+  const double time = c_.frames.time(fi);
+  if (time < from_) return true;
+  if (c_.opt.t_end && time > *c_.opt.t_end) {
+    win.end_reason = "requested";
+    ended_ = true;
+    return false;
   }
+  const Frame& f = c_.frames.frame(fi);
+  const double bottom = surface(f, c_.groups.bottom, rad, 1.0);  // extract() requires the wall
+  const double top = c_.groups.top.empty() ? top_from_walls(t, f.time) : surface(f, c_.groups.top, rad, -1.0);
+  double clearance = kNaN;
+  for (auto i : c_.groups.intruder) {
+    const double cl = f.position[i].y() - rad[i] - bottom;
+    clearance = std::isnan(clearance) ? cl : std::min(clearance, cl);
+  }
+  if (!fs.time.empty() && std::isfinite(clearance) && clearance < c_.opt.stop_intruder_distance_d * c_.d) {
+    win.end_reason = "intruder near bottom wall";
+    ended_ = true;
+    return false;
+  }
+  const Region r = central_region(c_, f.time, bottom, top);
+  const Bins bins = velocity_bins(c_, f, r);
+  fs.frame.push_back(fi);
+  fs.time.push_back(f.time);
+  fs.bottom.push_back(bottom);
+  fs.top.push_back(top);
+  fs.shear_rate.push_back(profile_slope(bins, 0, r.bins));
+  fs.intruder_clearance.push_back(clearance);
+  for (auto i : c_.groups.intruder) fs.intruder_y.push_back(f.position[i].y());
+  if (c_.info.full_gravity && !c_.groups.intruder.empty())
+    fs.shear_rate_local.push_back(local_slope(c_, f, r, bins));
+  // Every sphere (walls' fins included where they reach in): the slab
+  // volume is exact.
+  for (std::size_t i = 0; i < ys_.size(); ++i) ys_[i] = f.position[i].y();
+  fs.phi.push_back(slab_packing_fraction(ys_, rad, r.a, r.b, c_.lx, c_.lz));
+  if (c_.have_contacts) {
+    double overlap = 0.0;
+    fs.z.push_back(coordination(c_, fi, f, r, contacts_of_, overlap));
+    fs.max_overlap.push_back(overlap / c_.d);
+  }
+  return true;
+}
+
+FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win) {
+  FrameSeries fs;
+  FrameSeriesBuilder builder(c, from);
+  win.end_reason = "end of trajectory";
+  for (std::size_t fi = 0; fi < c.frames.size(); ++fi)
+    if (!builder.add(fi, fs, win)) break;
   return fs;
 }
 

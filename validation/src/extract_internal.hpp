@@ -59,6 +59,24 @@ struct FrameContext {
 // the window's end reason.
 FrameSeries frame_series(const FrameContext& c, double from, SteadyWindow& win);
 
+// frame_series() one frame at a time, for a caller that gets the frames as
+// a run writes them (early_stop.cpp): the same series, bit for bit.
+class FrameSeriesBuilder {
+ public:
+  FrameSeriesBuilder(const FrameContext& c, double from);
+  // Adds frame `fi` of c.frames when it lies in the window; false once the
+  // window has ended (win.end_reason then says why), for this frame and
+  // every later one.
+  bool add(std::size_t fi, FrameSeries& fs, SteadyWindow& win);
+
+ private:
+  const FrameContext& c_;
+  double from_;
+  bool ended_ = false;
+  std::vector<double> ys_;
+  std::vector<int> contacts_of_;
+};
+
 struct WallSeries {
   std::vector<double> time, p_top, p_bottom, p_mean, tau_top, tau_bottom, tau_mean;
 };
@@ -85,6 +103,15 @@ double gravitational_load(const Trajectory& t, const Groups& g, const RunInfo& i
 // frames and contacts, which come from `frames`.
 Observables extract_frames(const Trajectory& t, FrameSource& frames, const RunInfo& info,
                            const ExtractOptions& opt, bool have_contacts);
+
+// extract_frames() in its two halves, for the early stop (early_stop.cpp),
+// which builds the series as frames arrive. begin_extract() checks the
+// particles and completes the run info (throws Error as extract does);
+// finish_extract() turns the series into o's window, values and health.
+// `c` must refer to o.run.
+Observables begin_extract(const Trajectory& t, const RunInfo& info, const std::string& label,
+                          Groups& groups);
+void finish_extract(const FrameContext& c, FrameSeries fs, Observables& o);
 
 RunHealth judge_health(const Observables& o, const FrameSeries& fs, const WallSeries& ws,
                        double weight_per_area, const ExtractOptions& opt);

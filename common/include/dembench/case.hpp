@@ -100,7 +100,18 @@ struct Protocol {
   // extension (the pre-shear as given).
   double max_preshear_strain = std::numeric_limits<double>::quiet_NaN();
   double stop_intruder_distance = 0.0;     // m: end when an intruder is this close to the bottom wall (2 d)
+  // Early stop (docs/design.md §7): observable name (one of
+  // early_stop_observables()) -> relative target; the run may end once it
+  // is healthy, past min_strain, and every observable's 95 % half-width
+  // (1.96 standard errors) is at most target x |value|. Empty: no early stop.
+  std::map<std::string, double> target_uncertainty;
+  double min_strain = 0.0;                 // total strain; default: pre-shear + a quarter of the production
+  double check_interval_strain = 0.5;      // strain between checks
 };
+
+// The observables a case may name in protocol.target_uncertainty: those
+// the extractor measures with an error (docs/design.md, "Observables").
+const std::vector<std::string>& early_stop_observables();
 
 struct Output {
   double frame_interval = 0.0;   // s between particle frames (frame_interval_strain in file, converted)

@@ -32,6 +32,23 @@ struct Progress {
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
+// The early stop's side of a run (docs/design.md §7), for an engine that
+// declares Capabilities::stops_early: the engine shows the check all that it
+// writes to the trajectory, as it writes it, and ends the production after
+// the first frame at which stop() is true. The check itself (the
+// extractor's statistics) is dembench::validation::EarlyStopMonitor.
+class StopCheck {
+ public:
+  virtual ~StopCheck() = default;
+  virtual void begin(const TrajectoryHeader& header, const Box& box, const ParticleTable& particles) = 0;
+  virtual void frame(const Frame& f, const ContactList* contacts) = 0;
+  virtual void walls(const WallSample& w) = 0;
+  // Asked after each production frame and the wall sample of its step.
+  virtual bool stop() = 0;
+  // Why stop() was true, one sentence: the trajectory's Timing::end_reason.
+  [[nodiscard]] virtual std::string reason() const = 0;
+};
+
 struct RunOptions {
   int threads = 1;
   int ranks = 1;                             // MPI ranks (LIGGGHTS)
@@ -40,6 +57,9 @@ struct RunOptions {
   bool write_output = true;                  // false for benchmarks: loop timing only
   long long max_steps = 0;                   // >0: stop after this many steps (benchmarks)
   ProgressCallback progress;                 // may be empty
+  // May be null; engines without Capabilities::stops_early ignore it and
+  // run to max_strain (the caller says so, see app/cmd_run.cpp).
+  std::shared_ptr<StopCheck> stop_check;
 };
 
 struct RunResult {
@@ -55,6 +75,7 @@ struct Capabilities {
   int max_ranks = 1;                     // MPI ranks; 1: no MPI
   int max_threads = 1;                   // threads it uses at most; more are not used
   bool reference_baseline = false;       // the suite's own engine, the baseline of *_vs_reference comparisons
+  bool stops_early = false;              // honours RunOptions::stop_check (the early stop, design §7)
   // The contact laws it runs exactly, by name (known_contact_laws(),
   // docs/contact_laws.md); the first is its own, run when a case names none.
   std::vector<std::string> contact_laws;

@@ -93,6 +93,10 @@ struct Timing {
   double startup_seconds = 0.0;  // engine start-up and set-up, reported separately
   int threads = 1;
   int ranks = 1;
+  // Why the run ended before its planned length (the early stop of
+  // docs/design.md §7, e.g. "stopped at strain 7.25: every target met");
+  // empty: it ran its plan. Stored as /timing @end_reason only when set.
+  std::string end_reason{};
 };
 
 struct Trajectory {

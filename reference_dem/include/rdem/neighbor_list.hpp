@@ -104,6 +104,11 @@ class CellGrid {
   double inv_wx_ = 1, inv_wy_ = 1, inv_wz_ = 1;
   bool px_ = true, pz_ = true;
   std::vector<std::int32_t> cell_of_, start_, sorted_;
+  // Scratch kept between rebuilds: a buffer the size of the particle or
+  // cell count, allocated afresh at each rebuild, is a new mapping above
+  // malloc's mmap threshold, and at 1e6 particles its page faults cost
+  // more than the search itself.
+  std::vector<std::int32_t> scratch_;
 };
 
 // Rebuilds `list` from the grid: every pair closer than r_i + r_j + skin.

@@ -59,6 +59,9 @@ struct Hooks {
   std::function<void(const Simulation&)> wall;
   std::function<void(const ProgressInfo&)> progress;
   double progress_interval_s = 2.0;  // wall clock between progress calls
+  // Asked in production after each frame (and the wall sample of its step):
+  // true ends the production there, end_reason "stop_hook" (the early stop).
+  std::function<bool(const Simulation&)> stop;
 };
 
 struct CompactionSpec {
@@ -70,6 +73,17 @@ struct CompactionSpec {
   double ke_threshold = 0.0;
   double min_time = 0.0;        // s: not before (the piston must reach the bed)
   double check_interval = 0.0;  // s between checks; 0: 200 steps
+  // The bed's slowest mode (rad/s, bed_compression_frequency in
+  // rdem/relaxation.hpp). 0: no damped relaxation, the piston rings down on
+  // the contacts' damping alone (which takes seconds and more).
+  double slow_mode_frequency = 0.0;
+  // The time step while the piston falls and the bed relaxes, as a multiple
+  // of the simulation's: its dt is set for impacts at the driving speed
+  // between the stiffest materials, which a compaction barely sees.
+  double fast_dt_factor = 1.0;
+  // Slow periods the bed rings undamped after the piston's first rebound:
+  // the bounces tap the bed denser, as the undamped ring-down did.
+  double ring_periods = 0.0;
 };
 
 struct CompactionResult {
@@ -78,9 +92,19 @@ struct CompactionResult {
   double kinetic_energy = 0.0;  // J, at the end
   bool converged = false;
   double loop_seconds = 0.0;
+  long long piston_steps = 0;  // before the piston's first rebound (damped runs)
+  long long damped_steps = 0;  // with velocity damping on
 };
 
 // Piston compaction: top wall free in y under the load, no gravity, no shear.
+// With a slow-mode frequency (design §3, "Compaction"): the piston falls
+// undamped until it first rebounds and the bed rings for ring_periods; it
+// then relaxes under velocity damping at twice that frequency (critical for
+// the slow mode) until the kinetic energy is a tenth of the threshold, and
+// the end is checked undamped at the simulation's own time step for a
+// quarter period of the slow mode, relaxing again if the energy came back
+// above the threshold: the state is one that stays at rest without
+// damping. The simulation's time step is restored.
 CompactionResult compact(Simulation& sim, const CompactionSpec& spec, const Hooks& hooks);
 
 struct ShearRunSpec {

@@ -4,7 +4,7 @@
 // kernel in vectorised blocks, velocity-Verlet as LIGGGHTS fix nve/sphere,
 // and the shear cell's boundary bodies (frozen bottom wall, rigid top wall).
 // Sources: simulation.cpp (set-up, accessors), integrate.cpp, rebuild.cpp,
-// force_pass.cpp.
+// force_pass.cpp, wall_forces.cpp, relaxation.cpp.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -77,6 +77,12 @@ struct Config {
   // Run the force pass eight lanes wide where the CPU has AVX-512; the
   // results are the same either way (a unit test holds them to it).
   bool wide_vectors = true;
+  // From this many particles on, the force pass prefetches the next block's
+  // neighbour records: their records no longer fit the caches, and the
+  // prefetch took 25-35 % off the force pass at 1e5-1e6 particles, where
+  // below about 1e4 it cost 10-30 % (bench/README.md). Timing only: the
+  // results are the same either way (a unit test holds them to it).
+  std::size_t prefetch_above = 32768;
 };
 
 // One contact as written to output (indices are input order).
@@ -113,6 +119,11 @@ class Simulation {
   void set_top_wall(TopWallMode mode, double vx);
   void set_top_load(double load) { cfg_.top_load = load; }
   void set_time(double t) { time_ = t; }
+  // For the damped relaxation of a compacted bed (relaxation.cpp): scale
+  // every free particle's velocities and the free top wall's v_y by
+  // `factor` in [0, 1]; change the time step between steps.
+  void damp_motion(double factor);
+  void set_time_step(double dt);
 
   // Per-particle state in input order.
   [[nodiscard]] std::vector<std::array<double, 3>> positions() const;
@@ -221,6 +232,24 @@ class Simulation {
   bool wall_averaging_ = false;
   WallForces wall_sum_;
   long long wall_sum_steps_ = 0;
+  // A contact's history across a rebuild, keyed by input indices.
+  struct CarriedContact {
+    std::int32_t a, b;
+    std::array<double, 3> s;
+    ShearSpring n;  // the last normal, where the law keeps it
+  };
+  // Buffers a rebuild permutes through and carries history in, kept between
+  // rebuilds: fresh ones are new mappings above malloc's mmap threshold, and
+  // at 1e6 particles their page faults doubled the rebuild's cost.
+  struct RebuildScratch {
+    std::vector<PosRad> pos;
+    std::vector<Motion> mot;
+    std::vector<Load> load;
+    std::vector<double> real;
+    std::vector<std::uint8_t> byte;
+    std::vector<std::int32_t> index;
+    std::vector<CarriedContact> carried;
+  } scratch_;
   std::vector<ContactRecord> contacts_;
   std::vector<std::vector<Load>> thread_loads_;
   std::vector<std::vector<ContactRecord>> thread_records_;

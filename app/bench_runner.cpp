@@ -141,10 +141,6 @@ Case under_law(Case c, const std::string& entry) {
   return c;
 }
 
-}  // namespace
-
-namespace {
-
 struct BenchRow {
   std::string engine;  // ENGINE or ENGINE:LAW, as given
   int threads = 1;

@@ -20,6 +20,7 @@
 #include "dembench/output_file.hpp"
 #include "dembench/trajectory.hpp"
 #include "dembench/validation/early_stop.hpp"
+#include "dembench/validation/report.hpp"
 
 namespace dembench::cli {
 
@@ -45,11 +46,8 @@ std::vector<fs::path> trajectories(const std::vector<std::string>& inputs) {
       out.emplace_back(in);
       continue;
     }
-    std::vector<fs::path> found;
-    for (const auto& e : fs::recursive_directory_iterator(in))
-      if (e.is_regular_file() && e.path().filename() == "traj.h5") found.push_back(e.path());
+    const std::vector<fs::path> found = validation::find_files_named(in, "traj.h5");
     if (found.empty()) throw Error(fmt::format("The folder {} holds no traj.h5 to replay the early stop on.", in));
-    std::sort(found.begin(), found.end());
     out.insert(out.end(), found.begin(), found.end());
   }
   return out;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "rdem/contact_law.hpp"
 #include "rdem/error.hpp"
 #include "rdem/shear_cell.hpp"
 
@@ -118,7 +119,7 @@ class DampedCompaction {
     // A quarter period of the slow mode: long enough for a bed out of
     // balance to turn its stored energy into motion that the check sees.
     const auto verify = std::max(chunk_, static_cast<long long>(std::ceil(
-                                             0.5 * std::acos(-1.0) / spec_.slow_mode_frequency / dt_)));
+                                             0.5 * law::kPi / spec_.slow_mode_frequency / dt_)));
     while (fell && steps_left() > 0) {
       advance(std::min(verify, steps_left()), 0.0);
       res_.kinetic_energy = moving_energy(sim_);
@@ -169,7 +170,7 @@ class DampedCompaction {
 
   // Steps in `periods` periods of the slow mode at the current time step.
   long long slow_periods(double periods) const {
-    const double t = periods * 2.0 * std::acos(-1.0) / spec_.slow_mode_frequency;
+    const double t = periods * 2.0 * law::kPi / spec_.slow_mode_frequency;
     return std::min(steps_left(), static_cast<long long>(std::ceil(t / sim_.config().dt)));
   }
 

@@ -221,13 +221,15 @@ std::vector<fs::path> find_observables(const fs::path& dir) {
   return out;
 }
 
-std::vector<fs::path> find_bench_results(const fs::path& dir) {
+std::vector<fs::path> find_files_named(const fs::path& dir, const std::string& name) {
   std::vector<fs::path> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().filename() == "bench.json") out.push_back(e.path());
+    if (e.is_regular_file() && e.path().filename() == name) out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }
+
+std::vector<fs::path> find_bench_results(const fs::path& dir) { return find_files_named(dir, "bench.json"); }
 
 namespace {
 

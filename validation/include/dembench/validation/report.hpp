@@ -63,6 +63,8 @@ inline constexpr const char* kRigidityFigure = "rigidity";
 
 std::vector<std::filesystem::path> find_observables(const std::filesystem::path& dir);
 std::vector<std::filesystem::path> find_bench_results(const std::filesystem::path& dir);
+// Every regular file called `name` under `dir`, sorted.
+std::vector<std::filesystem::path> find_files_named(const std::filesystem::path& dir, const std::string& name);
 std::filesystem::path default_plot_script();
 
 // Throws Error when the suite cannot do its job (no runs, unreadable files,

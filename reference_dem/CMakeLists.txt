@@ -39,3 +39,14 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_relaxation.cpp
     LIBS reference_dem::reference_dem)
 endif()
+
+# The force pass's prefetches are timing only, so no result shows when the
+# compiler drops them, and GCC did: a helper holding nothing but prefetches
+# was judged free of side effects and its calls removed (design §10). This
+# checks the built library for them wherever GCC builds for x86-64.
+if(DEMBENCH_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP)
+  add_test(NAME rdem.prefetch_emitted
+    COMMAND sh -c "'${CMAKE_OBJDUMP}' -d '$<TARGET_FILE:reference_dem>' | grep -q prefetcht1")
+  set_tests_properties(rdem.prefetch_emitted PROPERTIES LABELS unit)
+endif()

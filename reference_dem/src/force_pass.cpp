@@ -69,17 +69,19 @@ template <bool UpdateHistory, bool Record>
 // of the touching bits and threads never share one. Returns the blow-up flag.
 template <bool Yade, bool Record, bool UpdateHistory>
 [[gnu::always_inline]] inline int pass_blocks(const PassData& d, std::uint64_t* touching,
-                                              const LawConstants& lc, bool prefetch, std::int64_t begin,
+                                              const LawConstants& lc, std::int64_t begin,
                                               std::int64_t end, const std::int32_t* input_of_slot,
                                               std::vector<ContactRecord>* records) {
   ContactBlock b;
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   int bad = 0;
+  std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
     for (int w = 0; w < words; ++w) b.was[w] = touching[(k0 >> 6) + w];
-    if (prefetch) force::prefetch_neighbours(d, k0 + kBlock, std::min<std::int64_t>(end, k0 + 2 * kBlock));
+    // Through the next block's rows: a block ahead hides the misses.
+    if (d.reach >= 0) ahead = force::prefetch_ahead(d, ahead, std::min<std::int64_t>(end, k0 + 2 * kBlock) - 1);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -122,9 +124,9 @@ template <bool Yade, bool Record, bool UpdateHistory>
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
 template <bool Yade, bool Record, bool UpdateHistory>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
-    const PassData& d, std::uint64_t* touching, const LawConstants& lc, bool prefetch, std::int64_t begin,
+    const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
     std::int64_t end, const std::int32_t* input_of_slot, std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
 }
 
 bool cpu_has_avx512() {
@@ -139,10 +141,10 @@ bool cpu_has_avx512() {
 #endif
 
 template <bool Yade, bool Record, bool UpdateHistory>
-int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc, bool prefetch,
+int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
                        std::int64_t begin, std::int64_t end, const std::int32_t* input_of_slot,
                        std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input_of_slot, records);
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
 }
 
 #if RDEM_INJECT_SCALING_REGRESSION
@@ -180,18 +182,18 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
   const PassData d{pos_.data(),          mot_.data(),        mat_.data(),
                    pair_coef_.data(),    pair_mu_.data(),    static_cast<std::size_t>(nmat_),
                    list_.entries.data(), list_.shear.data(), list_.normal_prev.data(),
-                   loads,                detail::Periodic(cfg_)};
+                   loads,                detail::Periodic(cfg_),
+                   static_cast<std::int64_t>(pos_.size()), prefetch_reach_};
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
-  const bool prefetch = pos_.size() >= cfg_.prefetch_above;
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
-    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input, records);
+    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
     return;
   }
 #endif
-  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, prefetch, begin, end, input, records);
+  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,

@@ -58,19 +58,25 @@ struct PassData {
   ShearSpring* __restrict normal_prev;  // YADE's law only: each contact's last n
   Load* __restrict loads;
   detail::Periodic box;
+  std::int64_t n;      // particles
+  std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
 };
 
-// The records a later block's neighbours will read (their positions in the
-// filter, their motion and loads if in contact), asked for a block ahead so
-// that their misses overlap this block's work. The rows' own records stream
-// in order, which the hardware prefetches by itself.
-inline void prefetch_neighbours(const PassData& d, std::int64_t begin, std::int64_t end) {
-  for (std::int64_t k = begin; k < end; ++k) {
-    const std::int32_t j = d.ent[k].j;
-    __builtin_prefetch(&d.pos[j]);
-    __builtin_prefetch(&d.mot[j]);
-    __builtin_prefetch(&d.loads[j], 1);
+// Every pair's second particle lies at most d.reach slots past its row
+// (forward_reach), so asking, in slot order, for the records of every
+// particle up to that far past the row of entry `last` brings each one into
+// L2 before its first use as a neighbour; it stays there until its own row.
+// Returns the next slot to ask for. Always inlined: GCC's IPA judged a helper
+// holding nothing but prefetches free of side effects and dropped its calls,
+// prefetches and all (the ctest rdem.prefetch_emitted checks the library).
+[[gnu::always_inline]] inline std::int64_t prefetch_ahead(const PassData& d, std::int64_t from, std::int64_t last) {
+  const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + d.reach + 1);
+  for (; from < to; ++from) {
+    __builtin_prefetch(&d.pos[from], 0, 2);
+    __builtin_prefetch(&d.mot[from], 0, 2);
+    __builtin_prefetch(&d.loads[from], 1, 2);
   }
+  return from;
 }
 
 inline bool was_touching(const ContactBlock& b, int q) { return (b.was[q >> 6] >> (q & 63)) & 1U; }

@@ -1,6 +1,7 @@
 #include "rdem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -70,16 +71,14 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   nx_ = axis(px_, d.lx, lo[0], hi[0], x_lo_, inv_wx_);
   ny_ = axis(false, 0.0, lo[1], hi[1], y_lo_, inv_wy_);
   nz_ = axis(pz_, d.lz, lo[2], hi[2], z_lo_, inv_wz_);
+  choose_numbering();
   cell_of_.resize(static_cast<std::size_t>(p.n));
   start_.assign(static_cast<std::size_t>(cell_count()) + 1, 0);
   for (std::int32_t i = 0; i < p.n; ++i) {
     const std::int32_t cx = clamp_index((at.x(i) - x_lo_) * inv_wx_, nx_);
     const std::int32_t cy = clamp_index((at.y(i) - y_lo_) * inv_wy_, ny_);
     const std::int32_t cz = clamp_index((at.z(i) - z_lo_) * inv_wz_, nz_);
-    // y slowest, then z, then x: rows of the bed stay together in memory.
-    // (Measured against the longest axis slowest and, earlier, a Morton
-    // numbering: neither was faster, at 1e4 or 1e5.)
-    const std::int32_t c = (cy * nz_ + cz) * nx_ + cx;
+    const std::int32_t c = cell_index({cx, cy, cz});
     cell_of_[static_cast<std::size_t>(i)] = c;
     ++start_[static_cast<std::size_t>(c) + 1];
   }
@@ -90,6 +89,50 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   for (std::int32_t i = 0; i < p.n; ++i) {
     sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[static_cast<std::size_t>(i)])]++)] = i;
   }
+}
+
+// The axis with the most cells is numbered slowest and the one with the
+// fewest fastest, so that a particle's forward neighbours lie within one
+// slice of the slowest axis (the product of the two smaller counts) ahead of
+// it. The force pass prefetches that far ahead, and the records it touches
+// then stay in L2 between their first use as a neighbour and their own row:
+// on the sheared bed tiled to 8.5e5 particles, 41 ms a force pass against
+// 58 ms with y slowest (best of 6 alternating rounds; the order alone, without
+// the prefetch, changed nothing, as it did not at 1e4 and 1e5 before).
+void CellGrid::choose_numbering() {
+  const std::array<std::int32_t, 3> n{nx_, ny_, nz_};
+  // Ties keep x, then z, then y the slower: rows of the bed stay together.
+  std::array<int, 3> axes{0, 2, 1};
+  std::stable_sort(axes.begin(), axes.end(), [&n](int a, int b) { return n[a] > n[b]; });
+  for (int k = 0; k < 3; ++k) axis_of_rank_[k] = axes[k];
+  extent_of_rank_ = {n[axes[0]], n[axes[1]], n[axes[2]]};
+}
+
+std::int32_t CellGrid::cell_index(const std::array<std::int32_t, 3>& at) const {
+  return (at[axis_of_rank_[0]] * extent_of_rank_[1] + at[axis_of_rank_[1]]) * extent_of_rank_[2] +
+         at[axis_of_rank_[2]];
+}
+
+std::array<std::int32_t, 3> CellGrid::cell_coordinates(std::int32_t c) const {
+  std::array<std::int32_t, 3> at{};
+  at[axis_of_rank_[2]] = c % extent_of_rank_[2];
+  at[axis_of_rank_[1]] = (c / extent_of_rank_[2]) % extent_of_rank_[1];
+  at[axis_of_rank_[0]] = c / (extent_of_rank_[2] * extent_of_rank_[1]);
+  return at;
+}
+
+std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid) {
+  const std::vector<std::int32_t>& cell_of = grid.cell_of();
+  const std::int64_t two_slices = 2 * std::int64_t{grid.slice_cells()};
+  std::int64_t reach = 0;
+  for (const NeighborEntry& e : list.entries) {
+    // Pairs across the periodic boundary of the slowest axis are a whole
+    // grid apart; prefetching that far ahead would evict what it fetched.
+    const std::int64_t cells = std::int64_t{cell_of[static_cast<std::size_t>(e.j)]} -
+                               cell_of[static_cast<std::size_t>(e.i)];
+    if (cells <= two_slices) reach = std::max<std::int64_t>(reach, std::int64_t{e.j} - e.i);
+  }
+  return reach;
 }
 
 void CellGrid::follow_sort() {
@@ -103,9 +146,8 @@ void CellGrid::follow_sort() {
 
 void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const {
   out.clear();
-  const std::int32_t cx = c % nx_;
-  const std::int32_t cz = (c / nx_) % nz_;
-  const std::int32_t cy = c / (nx_ * nz_);
+  const std::array<std::int32_t, 3> at = cell_coordinates(c);
+  const std::int32_t cx = at[0], cy = at[1], cz = at[2];
   // Distinct indices along each axis: with fewer than three cells a periodic
   // axis would otherwise visit the same cell twice.
   auto axis = [](std::int32_t k, std::int32_t n, bool periodic, std::int32_t* idx) {
@@ -129,7 +171,7 @@ void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const 
   const int mz = axis(cz, nz_, pz_, iz);
   for (int a = 0; a < my; ++a)
     for (int b = 0; b < mz; ++b)
-      for (int e = 0; e < mx; ++e) out.push_back((iy[a] * nz_ + iz[b]) * nx_ + ix[e]);
+      for (int e = 0; e < mx; ++e) out.push_back(cell_index({ix[e], iy[a], iz[b]}));
 }
 
 void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid& grid,

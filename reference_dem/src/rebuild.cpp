@@ -85,6 +85,7 @@ void Simulation::rebuild() {
     grid_.follow_sort();
   }
   build_neighbor_list(view(), dom, grid_, cfg_.skin, list_);
+  prefetch_reach_ = cfg_.reorder && pos_.size() >= cfg_.prefetch_above ? forward_reach(list_, grid_) : -1;
   list_.normal_prev.assign(normals ? list_.entries.size() : 0, ShearSpring{});
   for (const auto& c : carried) {
     double sign = 1.0;

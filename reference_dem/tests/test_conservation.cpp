@@ -159,8 +159,8 @@ TEST(Conservation, WideVectorsGiveTheSameNumbers) {
   EXPECT_EQ(run(true), run(false));
 }
 
-// Prefetching the neighbours' records (Config::prefetch_above) is timing
-// only: with it on from the first particle or never, in either copy of the
+// Prefetching the records a pair reach ahead (Config::prefetch_above) is
+// timing only: with it on from the first particle or never, in either copy of the
 // pass, a dense block moves the same to the bit, rebuilds included.
 TEST(Conservation, PrefetchingChangesNoBit) {
   auto run = [](bool prefetch, bool wide) {

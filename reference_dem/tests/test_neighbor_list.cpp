@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -127,6 +128,62 @@ TEST(NeighbourList, FollowingTheSortEqualsRebinning) {
   EXPECT_EQ(grid.cell_of(), fresh.cell_of());
   EXPECT_EQ(grid.sorted(), fresh.sorted());
   EXPECT_EQ(grid.start(), fresh.start());
+}
+
+// The force pass prefetches each row's records `forward_reach` slots ahead
+// (design §10), which holds only if, with the particles in cell order, every
+// pair points forward and every pair but those wrapped across the slowest
+// axis's periodic boundary lies within the reach. Boxes long in x, in z and
+// in y (the gap axis) put each axis slowest in turn.
+TEST(NeighbourList, PairsPointForwardWithinTheReach) {
+  struct Box {
+    double lx, ly, lz;
+    int slowest;  // the axis with the most cells
+  };
+  for (const Box box : {Box{0.6, 0.1, 0.15, 0}, Box{0.12, 0.1, 0.5, 2}, Box{0.15, 0.6, 0.12, 1}}) {
+    auto gas = random_gas(3000, box.lx, box.ly, box.lz, 5);
+    std::vector<double> x, y, z, r;
+    std::vector<std::uint8_t> g(gas.size(), 0);
+    auto load = [&] {
+      x.clear(), y.clear(), z.clear(), r.clear();
+      for (const auto& q : gas) {
+        x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
+      }
+    };
+    load();
+    const Domain d{box.lx, box.lz, true, true};
+    const auto n = static_cast<std::int32_t>(gas.size());
+    auto view = [&] { return ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}; };
+    CellGrid grid;
+    grid.assign(view(), d, 0.025);
+    std::vector<ParticleInit> sorted;
+    for (const std::int32_t k : grid.sorted()) sorted.push_back(gas[static_cast<std::size_t>(k)]);
+    gas = sorted;
+    load();
+    grid.follow_sort();
+    NeighborList list;
+    build_neighbor_list(view(), d, grid, 0.004, list);
+    const std::int64_t reach = forward_reach(list, grid);
+    const double length[3] = {box.lx, box.ly, box.lz};
+    std::size_t beyond = 0;
+    for (const NeighborEntry& e : list.entries) {
+      ASSERT_GT(e.j, e.i) << "a pair points backwards";
+      if (e.j - e.i <= reach) continue;
+      ++beyond;
+      const auto& a = gas[static_cast<std::size_t>(e.i)].x;
+      const auto& b = gas[static_cast<std::size_t>(e.j)].x;
+      EXPECT_GT(std::abs(a[box.slowest] - b[box.slowest]), 0.5 * length[box.slowest])
+          << "a pair beyond the reach that does not wrap across axis " << box.slowest;
+    }
+    // Only the wrapped pairs fall outside, a few per cent of the list, and the
+    // reach is far shorter than the list: the prefetch runs a slice ahead,
+    // not the whole grid.
+    EXPECT_LT(beyond, list.entries.size() / 5);
+    EXPECT_LT(reach, n / 2);
+    if (box.slowest == 1) {
+      EXPECT_EQ(beyond, 0U);  // y is not periodic
+    }
+  }
 }
 
 }  // namespace

@@ -97,12 +97,21 @@ class CellGrid {
   void follow_sort();
   // Distinct neighbouring cells (including c itself) of cell c.
   void neighbours(std::int32_t c, std::vector<std::int32_t>& out) const;
+  // Cells per layer of the slowest-numbered axis.
+  [[nodiscard]] std::int32_t slice_cells() const { return extent_of_rank_[1] * extent_of_rank_[2]; }
 
  private:
+  void choose_numbering();
+  [[nodiscard]] std::int32_t cell_index(const std::array<std::int32_t, 3>& at) const;
+  [[nodiscard]] std::array<std::int32_t, 3> cell_coordinates(std::int32_t c) const;
   std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
   double x_lo_ = 0, y_lo_ = 0, z_lo_ = 0;
   double inv_wx_ = 1, inv_wy_ = 1, inv_wz_ = 1;
   bool px_ = true, pz_ = true;
+  // The axes (0 x, 1 y, 2 z) from the slowest-numbered to the fastest, and
+  // their cell counts.
+  std::array<int, 3> axis_of_rank_{1, 2, 0};
+  std::array<std::int32_t, 3> extent_of_rank_{1, 1, 1};
   std::vector<std::int32_t> cell_of_, start_, sorted_;
   // Scratch kept between rebuilds: a buffer the size of the particle or
   // cell count, allocated afresh at each rebuild, is a new mapping above
@@ -115,6 +124,11 @@ class CellGrid {
 // Every pair starts out of contact; the caller carries the history over.
 void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid& grid,
                          double skin, NeighborList& list);
+
+// With the particles numbered in the grid's cell order, the largest j - i of
+// any pair but those across the periodic boundary of the slowest axis: how far
+// ahead of its row the force pass finds a particle's records.
+std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid);
 
 // Brute-force O(N^2) reference for tests.
 std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,

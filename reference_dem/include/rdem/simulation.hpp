@@ -77,11 +77,12 @@ struct Config {
   // Run the force pass eight lanes wide where the CPU has AVX-512; the
   // results are the same either way (a unit test holds them to it).
   bool wide_vectors = true;
-  // From this many particles on, the force pass prefetches the next block's
-  // neighbour records: their records no longer fit the caches, and the
-  // prefetch took 25-35 % off the force pass at 1e5-1e6 particles, where
-  // below about 1e4 it cost 10-30 % (bench/README.md). Timing only: the
-  // results are the same either way (a unit test holds them to it).
+  // From this many particles on, the force pass prefetches the particle
+  // records as far ahead of the row it works on as its pairs reach
+  // (neighbor_list.hpp, forward_reach): at 8.5e5 particles that took 28 % off
+  // the force pass, and at 1e5 and below it changed nothing measurable
+  // (docs/design.md §10). Needs `reorder`. Timing only: the results are the
+  // same either way (a unit test holds them to it).
   std::size_t prefetch_above = 32768;
 };
 
@@ -216,6 +217,7 @@ class Simulation {
   std::vector<std::int32_t> input_of_slot_, slot_of_input_;
   NeighborList list_;
   CellGrid grid_;  // kept between rebuilds to reuse its buffers
+  std::int64_t prefetch_reach_ = -1;  // forward_reach of the list, or -1: no prefetch
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -53,22 +54,43 @@ std::vector<fs::path> trajectories(const std::vector<std::string>& inputs) {
   return out;
 }
 
+// One --target, NAME=REL; nullopt when it is not one. The names and the
+// positivity are the case reader's rule for protocol.target_uncertainty.
+std::optional<std::pair<std::string, double>> parse_target(const std::string& g) {
+  const auto eq = g.find('=');
+  if (eq == std::string::npos) return std::nullopt;
+  const std::string name = g.substr(0, eq);
+  const auto& allowed = early_stop_observables();
+  if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) return std::nullopt;
+  double v = 0.0;
+  try {
+    std::size_t used = 0;
+    v = std::stod(g.substr(eq + 1), &used);
+    if (used != g.size() - eq - 1) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (!(v > 0.0) || !std::isfinite(v)) return std::nullopt;
+  return std::make_pair(name, v);
+}
+
+// Checked where the option is read, so a bad one is a usage error (exit 2).
+CLI::Validator target_validator() {
+  return CLI::Validator(
+      [](const std::string& g) -> std::string {
+        if (parse_target(g)) return {};
+        return fmt::format("--target '{}' must be NAME=REL with REL a positive fraction and NAME one of '{}'", g,
+                           fmt::join(early_stop_observables(), "', '"));
+      },
+      "NAME=REL");
+}
+
 std::map<std::string, double> parse_targets(const std::vector<std::string>& given) {
   std::map<std::string, double> t;
-  const auto& allowed = early_stop_observables();
   for (const auto& g : given) {
-    const auto eq = g.find('=');
-    const std::string name = g.substr(0, eq);
-    double v = 0.0;
-    try {
-      v = eq == std::string::npos ? 0.0 : std::stod(g.substr(eq + 1));
-    } catch (const std::exception&) {
-      v = 0.0;
-    }
-    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end() || !(v > 0.0) || !std::isfinite(v))
-      throw Error(fmt::format("The early-stop option --target '{}' must be NAME=REL with REL a positive fraction "
-                              "and NAME one of '{}'.", g, fmt::join(allowed, "', '")));
-    t[name] = v;
+    const auto target = parse_target(g);
+    if (!target) throw Error(fmt::format("The early-stop option --target '{}' is not NAME=REL.", g));
+    t[target->first] = target->second;
   }
   return t;
 }
@@ -135,7 +157,8 @@ void register_early_stop(CLI::App& app) {
                     "would have stopped, what it saves, and how far each target moved.");
   cmd->add_option("inputs", args->inputs, "Trajectory files, or folders searched for traj.h5")->required();
   cmd->add_option("--target", args->targets,
-                  "NAME=REL: a relative target (replaces the case's own); repeat for several");
+                  "NAME=REL: a relative target (replaces the case's own); repeat for several")
+      ->check(target_validator());
   args->min_strain_given = cmd->add_option("--min-strain", args->min_strain, "Override protocol.min_strain");
   args->check_interval_given = cmd->add_option("--check-interval", args->check_interval,
                                                "Override protocol.check_interval_strain")->check(positive());

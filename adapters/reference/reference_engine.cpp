@@ -98,7 +98,7 @@ RunResult run_shear_case(const Case& c, const State& state, const RunPlan& plan,
   RunResult result;
   result.timing.steps = r.steps;
   result.timing.loop_seconds = r.loop_seconds;
-  if (r.end_reason == "stop_hook") result.timing.end_reason = check->reason();
+  if (r.end_reason == rdem::ShearEndReason::stop_hook) result.timing.end_reason = check->reason();
   finish(result, writer.get(), out, plan.dt, o.threads, start, setup_done);
   return result;
 }

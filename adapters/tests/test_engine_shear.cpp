@@ -21,6 +21,7 @@
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/reference_prepare.hpp"
+#include "state_cache.hpp"
 #include "dembench/trajectory.hpp"
 #include "engine_cell.hpp"
 
@@ -41,19 +42,12 @@ void explain(const std::string& name, const std::string& engine) {
 Case quick_case() { return load_case(fs::path(DEMBENCH_SOURCE_DIR) / "cases" / "shear_quick.toml"); }
 
 // The shared state as `dembench prepare` builds it, with the piston stage
-// capped at 0.3 s to keep the test short. Kept in the build tree by case
-// hash: every engine's test process starts from the same file.
+// capped at 0.3 s to keep the test short.
 State shared_state() {
   Case c = quick_case();
   c.shear.protocol.compaction_max_time = std::min(c.shear.protocol.compaction_max_time, 0.3);
   c.source_text += "\n# engine shear tests: compaction capped at 0.3 s\n";
-  const fs::path cache = fs::path(DEMBENCH_BINARY_DIR) / "test_states" /
-                         ("quick_capped_" + c.sha256().substr(0, 16) + ".h5");
-  if (fs::exists(cache)) return read_state(cache);
-  State s = prepare_shear_state(c, {}, 1);
-  fs::create_directories(cache.parent_path());
-  write_trajectory(cache, s);  // written as .partial and renamed: no half file
-  return s;
+  return testing::cached_shared_state(c, "quick_capped");
 }
 
 struct ShearRun {

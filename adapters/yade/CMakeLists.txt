@@ -44,5 +44,5 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_yade_shear.cpp
     LIBS dembench::adapter_yade dembench::adapters fmt::fmt
     TIMEOUT 600)
-  target_include_directories(yade_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(yade_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/adapters/tests)
 endif()

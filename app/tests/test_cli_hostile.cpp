@@ -128,6 +128,18 @@ TEST(CliHostile, UsageErrorsNameTheirCauseAndExitWithTwo) {
   EXPECT_NE(o.output.find("must be 0 or more"), std::string::npos) << o.output;
 }
 
+// #20's closing note: a bad `early-stop --target` exited 1, as a failure of
+// the suite, not 2, as a wrong command line.
+TEST(CliHostile, EarlyStopTargetsAreCheckedWhereRead) {
+  const fs::path d = scratch("targets");
+  for (const std::string bad :
+       {"mu_eff", "mu_eff=0", "mu_eff=-0.1", "mu_eff=0.05x", "speed=0.05", "packing_fraction=nan"}) {
+    const auto o = run_cli({"early-stop", d.string(), "--target", bad}, d);
+    EXPECT_EQ(o.status, 2) << bad << ": " << o.output;
+    EXPECT_NE(o.output.find("must be NAME=REL"), std::string::npos) << bad << ": " << o.output;
+  }
+}
+
 // 12: `bench --sizes 0` and `--sizes -5` were ignored.
 TEST(CliHostile, BenchSizesMustBePositive) {
   const fs::path d = scratch("sizes");

@@ -312,7 +312,7 @@ ShearRunResult run_shear_stages(Simulation& sim, const ShearStages& st, const Ho
   sim.set_wall_averaging(wall_every > 0);
   ProgressTicker ticker(hooks, "production", static_cast<double>(st.production_steps) * sim.config().dt);
   long long done = 0;
-  res.end_reason = st.write ? "max_strain" : "max_steps";
+  res.end_reason = st.write ? ShearEndReason::max_strain : ShearEndReason::max_steps;
   while (done < st.production_steps) {
     // Next event: a frame, a wall sample, an intruder check or the end.
     long long next = std::min(st.production_steps, done + 500);
@@ -330,11 +330,11 @@ ShearRunResult run_shear_stages(Simulation& sim, const ShearStages& st, const Ho
     }
     ticker.tick(sim.time() - res.production_start, done);
     if (st.stop_enabled && !intruders.empty() && intruder_below(sim, intruders, st.stop_height)) {
-      res.end_reason = "intruder_reached_bottom";
+      res.end_reason = ShearEndReason::intruder_reached_bottom;
       break;
     }
     if (frame_due && hooks.stop && hooks.stop(sim)) {
-      res.end_reason = "stop_hook";
+      res.end_reason = ShearEndReason::stop_hook;
       break;
     }
   }

@@ -21,6 +21,7 @@
 #include "dembench/reference_prepare.hpp"
 #include "dembench/trajectory.hpp"
 #include "dembench/run_plan.hpp"
+#include "state_cache.hpp"
 
 namespace {
 
@@ -41,17 +42,8 @@ struct ShearRun {
 };
 
 // The shared state depends only on the case's geometry and protocol seed, not
-// on the strains shortened here. Preparing it takes minutes on a contended
-// CI machine, so it is kept in the build tree, keyed by the case file's hash.
-dembench::State shared_state(const dembench::Case& c) {
-  const auto cache =
-      fs::path(DEMBENCH_BINARY_DIR) / "test_states" / (c.name + "_" + c.sha256().substr(0, 16) + ".h5");
-  if (fs::exists(cache)) return dembench::read_state(cache);
-  dembench::State s = dembench::prepare_shear_state(c, {}, 1);
-  fs::create_directories(cache.parent_path());
-  dembench::write_trajectory(cache, s);
-  return s;
-}
+// on the strains shortened here (state_cache.hpp).
+dembench::State shared_state(const dembench::Case& c) { return dembench::testing::cached_shared_state(c, c.name); }
 
 ShearRun& shear_run() {
   static ShearRun run = [] {

@@ -60,7 +60,7 @@ struct Hooks {
   std::function<void(const ProgressInfo&)> progress;
   double progress_interval_s = 2.0;  // wall clock between progress calls
   // Asked in production after each frame (and the wall sample of its step):
-  // true ends the production there, end_reason "stop_hook" (the early stop).
+  // true ends the production there, end_reason stop_hook (the early stop).
   std::function<bool(const Simulation&)> stop;
 };
 
@@ -120,13 +120,21 @@ struct ShearRunSpec {
   long long max_steps = 0;               // > 0: stop after this many steps in all
 };
 
+// Why a shear run ended.
+enum class ShearEndReason {
+  max_strain,               // the production reached its maximum strain
+  max_steps,                // ShearRunSpec::max_steps (a benchmark)
+  intruder_reached_bottom,  // the stop distance of the lowest intruder
+  stop_hook,                // Hooks::stop asked for it (the early stop)
+};
+
 struct ShearRunResult {
   long long steps = 0;
   double loop_seconds = 0.0;  // wall clock of the stepping alone
   double production_start = 0.0;
   double end_time = 0.0;
   double gap = 0.0;  // h at the start of the run
-  std::string end_reason;
+  ShearEndReason end_reason = ShearEndReason::max_strain;
 };
 
 // Linear profile start, pre-shear without gravity, then production with the

@@ -92,13 +92,14 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
 }
 
 // The axis with the most cells is numbered slowest and the one with the
-// fewest fastest, so that a particle's forward neighbours lie within one
-// slice of the slowest axis (the product of the two smaller counts) ahead of
-// it. The force pass prefetches that far ahead, and the records it touches
-// then stay in L2 between their first use as a neighbour and their own row:
-// on the sheared bed tiled to 8.5e5 particles, 41 ms a force pass against
-// 58 ms with y slowest (best of 6 alternating rounds; the order alone, without
-// the prefetch, changed nothing, as it did not at 1e4 and 1e5 before).
+// fewest fastest, so that a particle's forward neighbours lie within two
+// slices of the slowest axis (a slice: the product of the two smaller
+// counts) ahead of it, but for the pairs across that axis's periodic
+// boundary. The force pass prefetches that far ahead (forward_reach), and the
+// records it touches stay in L2 between their first use as a neighbour and
+// their own row: on the sheared bed tiled to 8.5e5 particles, 41 ms a force
+// pass against 58 ms with y slowest (best of 6 alternating rounds). The
+// numbering alone, without the prefetch, changed nothing (docs/design.md §10).
 void CellGrid::choose_numbering() {
   const std::array<std::int32_t, 3> n{nx_, ny_, nz_};
   // Ties keep x, then z, then y the slower: rows of the bed stay together.

@@ -20,9 +20,16 @@ using namespace dembench;
 
 namespace {
 
+// A folder of this process's own. Emptied on first use: a process id is
+// reused, and a partial file another run left there (a killed writer's, by
+// design) made the partial-file counts below 2 instead of 1.
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("dembench_traj_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("dembench_traj_" + std::to_string(getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
   return dir / name;
 }
 

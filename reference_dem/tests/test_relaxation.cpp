@@ -8,6 +8,7 @@
 #include "rdem/error.hpp"
 #include "rdem/relaxation.hpp"
 #include "rdem/shear_cell.hpp"
+#include "test_support.hpp"
 
 namespace rdem {
 namespace {
@@ -78,24 +79,6 @@ TEST(Relaxation, BedCompressionFrequencyOfTheQuickCell) {
   EXPECT_THROW(bed_compression_frequency(b), Error);
 }
 
-ShearCellSpec small_cell() {
-  ShearCellSpec s;
-  const double d = 0.009;
-  s.lx = 6 * d;
-  s.lz = 4 * d;
-  s.mean_radius = d / 2;
-  s.bed_height = 5 * d;
-  s.wall_radius = d / 2;
-  s.fin_spacing = 3 * d;
-  s.bed_count = bed_count_for(s.lx, s.lz, s.bed_height, s.mean_radius, 0.1, 0.6);
-  s.intruder_count = 3;
-  s.intruder_top_clearance = 1 * d;
-  s.intruder_material = 1;
-  s.bed_density = s.wall_density = 1300;
-  s.intruder_density = 7900;
-  s.seed = 5;
-  return s;
-}
 
 struct Compacted {
   CompactionResult result;
@@ -103,7 +86,7 @@ struct Compacted {
 };
 
 Compacted compact_small_cell(bool damped) {
-  const ShearCellSpec s = small_cell();
+  const ShearCellSpec s = test::small_shear_cell(5);
   Config c;
   c.lx = s.lx;
   c.lz = s.lz;

@@ -5,35 +5,14 @@
 #include <cmath>
 
 #include "rdem/shear_cell.hpp"
+#include "test_support.hpp"
 
 namespace rdem {
 namespace {
 
-ShearCellSpec small_spec(std::uint64_t seed) {
-  ShearCellSpec s;
-  const double d = 0.009;
-  s.lx = 6 * d;
-  s.lz = 4 * d;
-  s.mean_radius = d / 2;
-  s.radius_spread = 0.1;
-  s.bed_height = 5 * d;
-  s.wall_radius = d / 2;
-  s.fin_spacing = 3 * d;
-  s.bed_count = bed_count_for(s.lx, s.lz, s.bed_height, s.mean_radius, 0.1, 0.6);
-  s.intruder_count = 3;
-  s.intruder_top_clearance = 1 * d;
-  s.bed_material = 0;
-  s.intruder_material = 1;
-  s.wall_material = 0;
-  s.bed_density = 1300;
-  s.intruder_density = 7900;
-  s.wall_density = 1300;
-  s.seed = seed;
-  return s;
-}
 
 TEST(ShearBuild, WallsFinsAndALooseNonOverlappingPacking) {
-  const ShearCellSpec s = small_spec(3);
+  const ShearCellSpec s = test::small_shear_cell(3);
   const auto p = build_loose_shear_cell(s);
   int frozen = 0, top = 0, intruders = 0, bed = 0;
   for (const auto& q : p) {
@@ -70,9 +49,9 @@ TEST(ShearBuild, WallsFinsAndALooseNonOverlappingPacking) {
 }
 
 TEST(ShearBuild, SameSeedSameStateDifferentSeedDifferentState) {
-  const auto a = build_loose_shear_cell(small_spec(11));
-  const auto b = build_loose_shear_cell(small_spec(11));
-  const auto c = build_loose_shear_cell(small_spec(12));
+  const auto a = build_loose_shear_cell(test::small_shear_cell(11));
+  const auto b = build_loose_shear_cell(test::small_shear_cell(11));
+  const auto c = build_loose_shear_cell(test::small_shear_cell(12));
   ASSERT_EQ(a.size(), b.size());
   bool differs = false;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -85,7 +64,7 @@ TEST(ShearBuild, SameSeedSameStateDifferentSeedDifferentState) {
 
 TEST(ShearBuild, CompactionIsDeterministicAndCompresses) {
   auto compacted = [] {
-    const ShearCellSpec s = small_spec(5);
+    const ShearCellSpec s = test::small_shear_cell(5);
     Config c;
     c.lx = s.lx;
     c.lz = s.lz;

@@ -2,9 +2,11 @@
 // Small builders shared by the tests: two-body collisions and material sets.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "rdem/contact_law.hpp"
+#include "rdem/shear_cell.hpp"
 #include "rdem/simulation.hpp"
 
 namespace rdem::test {
@@ -96,6 +98,32 @@ inline ImpactRecord run_impact(Simulation& sim, long long max_steps) {
   r.v1_after = v[1];
   r.w0_after = w[0];
   return r;
+}
+
+// A 6 d x 4 d x 5 d acetate bed with three steel intruders (material 1),
+// loose, as the shear-cell builder leaves it: the small cell the build and
+// relaxation tests share.
+inline ShearCellSpec small_shear_cell(std::uint64_t seed) {
+  ShearCellSpec s;
+  const double d = 0.009;
+  s.lx = 6 * d;
+  s.lz = 4 * d;
+  s.mean_radius = d / 2;
+  s.radius_spread = 0.1;
+  s.bed_height = 5 * d;
+  s.wall_radius = d / 2;
+  s.fin_spacing = 3 * d;
+  s.bed_count = bed_count_for(s.lx, s.lz, s.bed_height, s.mean_radius, 0.1, 0.6);
+  s.intruder_count = 3;
+  s.intruder_top_clearance = 1 * d;
+  s.bed_material = 0;
+  s.intruder_material = 1;
+  s.wall_material = 0;
+  s.bed_density = 1300;
+  s.intruder_density = 7900;
+  s.wall_density = 1300;
+  s.seed = seed;
+  return s;
 }
 
 }  // namespace rdem::test

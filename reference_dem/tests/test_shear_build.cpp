@@ -65,16 +65,8 @@ TEST(ShearBuild, SameSeedSameStateDifferentSeedDifferentState) {
 TEST(ShearBuild, CompactionIsDeterministicAndCompresses) {
   auto compacted = [] {
     const ShearCellSpec s = test::small_shear_cell(5);
-    Config c;
-    c.lx = s.lx;
-    c.lz = s.lz;
-    c.materials = {Material{2.9e7, 0.43, 0.3}, Material{1.93e9, 0.29, 0.3}};
-    c.restitution = 0.9;
-    c.dt = 1e-5;
-    c.skin = 0.1 * 0.009;
-    const double load = 78.0 * s.lx * s.lz;
-    c.top_load = load;
-    c.top_mass = load / 9.81;
+    const Config c = test::small_shear_cell_config(s);
+    const double load = c.top_load;
     Simulation sim(c, build_loose_shear_cell(s));
     const double h0 = measure_gap(sim).h();
     CompactionSpec cs;

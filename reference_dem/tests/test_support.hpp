@@ -126,4 +126,19 @@ inline ShearCellSpec small_shear_cell(std::uint64_t seed) {
   return s;
 }
 
+// The small cell's simulation: acetate and steel at E/100, dt 1e-5 s, skin
+// 0.1 d, and a top wall loaded to 78 Pa with the mass that the load weighs.
+inline Config small_shear_cell_config(const ShearCellSpec& s) {
+  Config c;
+  c.lx = s.lx;
+  c.lz = s.lz;
+  c.materials = {Material{2.9e7, 0.43, 0.3}, Material{1.93e9, 0.29, 0.3}};
+  c.restitution = 0.9;
+  c.dt = 1e-5;
+  c.skin = 0.1 * 0.009;
+  c.top_load = 78.0 * s.lx * s.lz;
+  c.top_mass = c.top_load / 9.81;
+  return c;
+}
+
 }  // namespace rdem::test

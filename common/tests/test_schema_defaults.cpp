@@ -146,6 +146,8 @@ TEST(SchemaDefaults, EveryDocumentedShearDefaultIsTheParsers) {
           {"`[protocol]`", "max_strain", [](const Case& k) { return k.shear.protocol.max_strain; }},
           {"`[protocol]`", "stop_intruder_distance_d",
            [d](const Case& k) { return k.shear.protocol.stop_intruder_distance / d; }},
+          {"`[protocol]`", "check_interval_strain",
+           [](const Case& k) { return k.shear.protocol.check_interval_strain; }},
           {"`[output]`", "frame_interval_strain",
            [](const Case& k) {
              const auto& g = k.shear;
@@ -163,6 +165,10 @@ TEST(SchemaDefaults, EveryDocumentedShearDefaultIsTheParsers) {
   EXPECT_EQ(s.gravity.mode, GravityMode::modified);
   EXPECT_TRUE(s.output.contacts);
   EXPECT_TRUE(std::isnan(s.protocol.max_preshear_strain));
+  // The early stop: absent targets, and min_strain a quarter into the production.
+  EXPECT_TRUE(s.protocol.target_uncertainty.empty());
+  EXPECT_DOUBLE_EQ(s.protocol.min_strain,
+                   s.protocol.preshear_strain + 0.25 * (s.protocol.max_strain - s.protocol.preshear_strain));
 }
 
 TEST(SchemaDefaults, EveryDocumentedCollisionDefaultIsTheParsers) {

@@ -21,9 +21,9 @@
 #include "dembench/case.hpp"
 #include "dembench/engine.hpp"
 #include "dembench/reference_prepare.hpp"
-#include "state_cache.hpp"
 #include "dembench/trajectory.hpp"
 #include "engine_cell.hpp"
+#include "state_cache.hpp"
 
 namespace dembench::enginetest {
 namespace {

@@ -79,7 +79,6 @@ TEST(Relaxation, BedCompressionFrequencyOfTheQuickCell) {
   EXPECT_THROW(bed_compression_frequency(b), Error);
 }
 
-
 struct Compacted {
   CompactionResult result;
   double gap = 0.0;

@@ -3,7 +3,9 @@
 // kinetic-energy criterion where ringing down on contact damping does not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rdem/error.hpp"
 #include "rdem/relaxation.hpp"
@@ -84,8 +86,8 @@ struct Compacted {
   double gap = 0.0;
 };
 
-Compacted compact_small_cell(bool damped) {
-  const ShearCellSpec s = test::small_shear_cell(5);
+Compacted compact_small_cell(bool damped, std::uint64_t seed = 5) {
+  const ShearCellSpec s = test::small_shear_cell(seed);
   const Config c = test::small_shear_cell_config(s);
   const double load = c.top_load;
   Simulation sim(c, build_loose_shear_cell(s));
@@ -108,17 +110,26 @@ Compacted compact_small_cell(bool damped) {
   return out;
 }
 
+// The time to the criterion of one cell is chaotic: rounding alone (the
+// order of a sum, another compiler's contractions) moved it from 0.39 s to
+// 0.51 s. So the time is judged on the median of three cells.
 TEST(Relaxation, DampedCompactionReachesTheCriterionWhereRingingDownDoesNot) {
   const Compacted ringing = compact_small_cell(false);
-  const Compacted damped = compact_small_cell(true);
   EXPECT_FALSE(ringing.result.converged) << ringing.result.kinetic_energy;
-  ASSERT_TRUE(damped.result.converged) << damped.result.kinetic_energy;
-  EXPECT_LT(damped.result.time, 0.5 * ringing.result.time)
-      << damped.result.piston_steps << " " << damped.result.damped_steps << " " << damped.result.steps;
-  EXPECT_GT(damped.result.piston_steps, 0);
-  EXPECT_GT(damped.result.damped_steps, 0);
-  // The same packing: the gap within a few overlaps' worth of the ringing one.
-  EXPECT_NEAR(damped.gap, ringing.gap, 0.02 * ringing.gap);
+  std::vector<double> times;
+  for (const std::uint64_t seed : {5U, 6U, 7U}) {
+    const Compacted damped = compact_small_cell(true, seed);
+    ASSERT_TRUE(damped.result.converged) << "seed " << seed << ": " << damped.result.kinetic_energy;
+    EXPECT_GT(damped.result.piston_steps, 0);
+    EXPECT_GT(damped.result.damped_steps, 0);
+    times.push_back(damped.result.time);
+    // The same packing: the gap within a few overlaps' worth of the ringing one.
+    if (seed == 5) {
+      EXPECT_NEAR(damped.gap, ringing.gap, 0.02 * ringing.gap);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  EXPECT_LT(times[1], 0.5 * ringing.result.time) << times[0] << " " << times[1] << " " << times[2];
 }
 
 }  // namespace

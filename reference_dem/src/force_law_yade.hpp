@@ -16,22 +16,27 @@ struct PreviousNormals {
 };
 struct NoPreviousNormals {};
 
-// Over whole groups of four (the padded lanes repeat the last contact).
-[[gnu::always_inline]] inline void gather_normals(const PassData& d, std::int64_t k0, int lanes,
-                                                  const ContactBlock& b, PreviousNormals& p) {
+// Over whole groups of four (the padded lanes repeat the last contact);
+// after the gather, which found each contact's place in normal_in.
+[[gnu::always_inline]] inline void gather_normals(const PassData& d, int lanes, const ContactBlock& b,
+                                                  PreviousNormals& p) {
   for (int q = 0; q < lanes; ++q) {
-    const int at = b.at[q];
-    const bool was = was_touching(b, at);
-    const ShearSpring& s = d.normal_prev[k0 + at];
+    const bool was = was_touching(b, b.at[q]);
+    const ShearSpring& s = d.normal_in[b.from[q]];
     p.x[q] = was ? s.x : 0.0;
     p.y[q] = was ? s.y : 0.0;
     p.z[q] = was ? s.z : 0.0;
   }
 }
 
-[[gnu::always_inline]] inline void scatter_normals(const PassData& d, std::int64_t k0, int m,
-                                                   const ContactBlock& b) {
-  for (int q = 0; q < m; ++q) d.normal_prev[k0 + b.at[q]] = ShearSpring{b.nx[q], b.ny[q], b.nz[q], 0.0};
+// Every contact's normal goes out, as its spring does: the new one, or
+// without a history update the last one (zero for a new contact).
+template <bool UpdateHistory>
+[[gnu::always_inline]] inline void scatter_normals(const PassData& d, int m, std::int64_t out,
+                                                   const ContactBlock& b, const PreviousNormals& p) {
+  for (int q = 0; q < m; ++q)
+    d.normal_out[out + q] = UpdateHistory ? ShearSpring{b.nx[q], b.ny[q], b.nz[q], 0.0}
+                                          : ShearSpring{p.x[q], p.y[q], p.z[q], 0.0};
 }
 
 // The law over m packed contacts; returns the blow-up flag.

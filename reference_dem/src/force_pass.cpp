@@ -66,20 +66,23 @@ template <bool UpdateHistory, bool Record>
 }
 
 // [begin, end) starts on a multiple of 64, so each block owns whole words
-// of the touching bits and threads never share one. Returns the blow-up flag.
+// of the touching bits and threads never share one. The springs of [begin,
+// end) are read from d.shear_in + first and written from d.shear_out on.
+// Returns the count written; ORs the blow-up flag into *bad.
 template <bool Yade, bool Record, bool UpdateHistory>
-[[gnu::always_inline]] inline int pass_blocks(const PassData& d, std::uint64_t* touching,
-                                              const LawConstants& lc, std::int64_t begin,
-                                              std::int64_t end, const std::int32_t* input_of_slot,
-                                              std::vector<ContactRecord>* records) {
+[[gnu::always_inline]] inline std::int64_t pass_blocks(const PassData& d, std::uint64_t* touching,
+                                                       const LawConstants& lc, std::int64_t begin,
+                                                       std::int64_t end, std::int64_t first,
+                                                       const std::int32_t* input_of_slot,
+                                                       std::vector<ContactRecord>* records, int* bad) {
   ContactBlock b;
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
-  int bad = 0;
+  std::int64_t out = 0;
   std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
-    for (int w = 0; w < words; ++w) b.was[w] = touching[(k0 >> 6) + w];
+    const std::int64_t read = force::load_was(b, touching, k0, nb, first);
     // Through the next block's rows: a block ahead hides the misses.
     if (d.reach >= 0) ahead = force::prefetch_ahead(d, ahead, std::min<std::int64_t>(end, k0 + 2 * kBlock) - 1);
     const int m = force::filter(d, k0, nb, b);
@@ -90,13 +93,13 @@ template <bool Yade, bool Record, bool UpdateHistory>
       force::gather(d, k0, m, b);
       const int lanes = (m + 3) & ~3;
       if constexpr (Yade) {
-        force::gather_normals(d, k0, lanes, b, prev);
-        bad |= force::yade_law_block<UpdateHistory, Record>(b, prev, lanes, lc.dt, lc.blow);
+        force::gather_normals(d, lanes, b, prev);
+        *bad |= force::yade_law_block<UpdateHistory, Record>(b, prev, lanes, lc.dt, lc.blow);
       } else {
-        bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
+        *bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
       }
-      force::scatter<UpdateHistory>(d, k0, m, b);
-      if constexpr (Yade && UpdateHistory) force::scatter_normals(d, k0, m, b);
+      force::scatter(d, k0, m, out, b);
+      if constexpr (Yade) force::scatter_normals<UpdateHistory>(d, m, out, b, prev);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
     if constexpr (Record) {
@@ -111,8 +114,10 @@ template <bool Yade, bool Record, bool UpdateHistory>
         records->push_back(rec);
       }
     }
+    first += read;
+    out += m;
   }
-  return bad;
+  return out;
 }
 
 // The same pass compiled twice. Where the CPU has AVX-512 the law runs eight
@@ -123,10 +128,11 @@ template <bool Yade, bool Record, bool UpdateHistory>
 // without FMA would contract differently in the two copies, so it has one.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
 template <bool Yade, bool Record, bool UpdateHistory>
-__attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) int pass_blocks_wide(
+__attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) std::int64_t pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
-    std::int64_t end, const std::int32_t* input_of_slot, std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+    std::int64_t end, std::int64_t first, const std::int32_t* input_of_slot,
+    std::vector<ContactRecord>* records, int* bad) {
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, first, input_of_slot, records, bad);
 }
 
 bool cpu_has_avx512() {
@@ -141,10 +147,11 @@ bool cpu_has_avx512() {
 #endif
 
 template <bool Yade, bool Record, bool UpdateHistory>
-int pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
-                       std::int64_t begin, std::int64_t end, const std::int32_t* input_of_slot,
-                       std::vector<ContactRecord>* records) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input_of_slot, records);
+std::int64_t pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
+                                std::int64_t begin, std::int64_t end, std::int64_t first,
+                                const std::int32_t* input_of_slot, std::vector<ContactRecord>* records,
+                                int* bad) {
+  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, first, input_of_slot, records, bad);
 }
 
 #if RDEM_INJECT_SCALING_REGRESSION
@@ -177,98 +184,124 @@ bool Simulation::wide_vectors_available() {
 }
 
 template <bool Yade, bool Record, bool UpdateHistory>
-void Simulation::force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
-                             std::vector<ContactRecord>* records, int* bad) {
-  const PassData d{pos_.data(),          mot_.data(),        mat_.data(),
-                   pair_coef_.data(),    pair_mu_.data(),    static_cast<std::size_t>(nmat_),
-                   list_.entries.data(), list_.shear.data(), list_.normal_prev.data(),
-                   loads,                detail::Periodic(cfg_),
-                   static_cast<std::int64_t>(pos_.size()), prefetch_reach_};
+void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassShare& out) {
+  const PassData d{pos_.data(),          mot_.data(),          mat_.data(),
+                   pair_coef_.data(),    pair_mu_.data(),      static_cast<std::size_t>(nmat_),
+                   list_.entries.data(), list_.shear.data(),   out.springs,
+                   list_.normal_prev.data(), out.normals,      out.loads,
+                   detail::Periodic(cfg_), static_cast<std::int64_t>(pos_.size()), prefetch_reach_};
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
-    *bad |= pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+    out.written = pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, out.first, input,
+                                                                out.records, &out.bad);
     return;
   }
 #endif
-  *bad |= pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, input, records);
+  out.written = pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, out.first, input,
+                                                                out.records, &out.bad);
 }
 
-void Simulation::pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
-                       std::vector<ContactRecord>* records, int* bad) {
+void Simulation::pairs(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out) {
   if (cfg_.law == ContactLaw::yade)
-    pairs_of_law<true>(begin, end, loads, update_history, records, bad);
+    pairs_of_law<true>(begin, end, update_history, out);
   else
-    pairs_of_law<false>(begin, end, loads, update_history, records, bad);
+    pairs_of_law<false>(begin, end, update_history, out);
 }
 
 template <bool Yade>
-void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, Load* loads,
-                              bool update_history, std::vector<ContactRecord>* records, int* bad) {
-  if (records) {
+void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, bool update_history,
+                              detail::PassShare& out) {
+  if (out.records) {
     if (update_history)
-      force_pairs<Yade, true, true>(begin, end, loads, records, bad);
+      force_pairs<Yade, true, true>(begin, end, out);
     else
-      force_pairs<Yade, true, false>(begin, end, loads, records, bad);
+      force_pairs<Yade, true, false>(begin, end, out);
   } else if (update_history) {
-    force_pairs<Yade, false, true>(begin, end, loads, nullptr, bad);
+    force_pairs<Yade, false, true>(begin, end, out);
   } else {
-    force_pairs<Yade, false, false>(begin, end, loads, nullptr, bad);
+    force_pairs<Yade, false, false>(begin, end, out);
   }
 }
 
 void Simulation::compute_forces(bool update_history, bool record, bool loads_ready) {
-  const auto n = pos_.size();
-  const int nt = cfg_.threads;
   // Body forces first (gravity in y), then the contacts add to them.
   if (!loads_ready) {
     complete_kick();  // it needs the loads about to be reset
     reset_loads(load_.data());
   }
   if (record) contacts_.clear();
-  int bad = 0;
+  const bool normals = cfg_.law == ContactLaw::yade;
   const auto total = static_cast<std::int64_t>(list_.entries.size());
-  if (nt == 1) {
-    pairs(0, total, load_.data(), update_history, record ? &contacts_ : nullptr, &bad);
+  detail::grow_springs(shear_out_, list_.entries.size());
+  if (normals) detail::grow_springs(normal_out_, list_.entries.size());
+  int bad = 0;
+  if (cfg_.threads == 1) {
+    detail::PassShare out{0, load_.data(), shear_out_.data(), normal_out_.data(), record ? &contacts_ : nullptr};
+    pairs(0, total, update_history, out);
+    bad = out.bad;
   } else {
-    // Each thread owns a contiguous share of the pair stream, starting on a
-    // multiple of 64 (whole words of the touching bits), and its own load
-    // buffer; the buffers are summed in thread order, so a run is
-    // reproducible for a given thread count.
-    thread_loads_.resize(static_cast<std::size_t>(nt));
-    thread_records_.resize(static_cast<std::size_t>(nt));
-    int bads[256] = {0};
-#pragma omp parallel num_threads(nt)
-    {
-      const int t = omp_get_thread_num();
-      auto& buf = thread_loads_[static_cast<std::size_t>(t)];
-      buf.assign(n, Load{});
-      auto& recs = thread_records_[static_cast<std::size_t>(t)];
-      recs.clear();
-      const auto share = [&](std::int64_t q) {
-        return q == nt ? total : (total * q / nt) & ~std::int64_t{63};
-      };
-      pairs(share(t), share(t + 1), buf.data(), update_history,
-            record ? &recs : nullptr, &bads[t % 256]);
-#pragma omp barrier
-#pragma omp for schedule(static)
-      for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
-        Load s{};
-        for (int q = 0; q < nt; ++q)
-          accumulate(s, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
-        accumulate(load_[static_cast<std::size_t>(k)], s);  // onto the body forces already there
-      }
-    }
-    for (int t = 0; t < nt; ++t) bad |= bads[t % 256];
-    if (record)
-      for (const auto& r : thread_records_) contacts_.insert(contacts_.end(), r.begin(), r.end());
+    pairs_threaded(update_history, record, &bad);
   }
+  // This pass's springs are the list's now; the last ones are room for the next.
+  list_.shear.swap(shear_out_);
+  if (normals) list_.normal_prev.swap(normal_out_);
   if (bad) report_blow_up();
 #if RDEM_INJECT_SCALING_REGRESSION
-  injected_superlinear_cost(n);
+  injected_superlinear_cost(pos_.size());
 #endif
+}
+
+// Each thread owns a contiguous share of the pair stream, starting on a
+// multiple of 64 (whole words of the touching bits), its own load buffer
+// and its own springs. The loads are summed in thread order, so a run is
+// reproducible for a given thread count; the springs are joined in it.
+void Simulation::pairs_threaded(bool update_history, bool record, int* bad) {
+  const auto n = static_cast<std::int64_t>(pos_.size());
+  const int nt = cfg_.threads;
+  const bool normals = cfg_.law == ContactLaw::yade;
+  const auto total = static_cast<std::int64_t>(list_.entries.size());
+  thread_loads_.resize(static_cast<std::size_t>(nt));
+  thread_records_.resize(static_cast<std::size_t>(nt));
+  thread_springs_.resize(static_cast<std::size_t>(nt));
+  thread_normals_.resize(static_cast<std::size_t>(nt));
+  std::vector<detail::PassShare> outs(static_cast<std::size_t>(nt));
+  const auto share = [&](std::int64_t q) { return q == nt ? total : (total * q / nt) & ~std::int64_t{63}; };
+  // Counted before any share rewrites its bits.
+  std::vector<std::int64_t> firsts(static_cast<std::size_t>(nt));
+  for (int t = 0; t < nt; ++t) firsts[static_cast<std::size_t>(t)] = static_cast<std::int64_t>(list_.rank(static_cast<std::size_t>(share(t))));
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const auto ut = static_cast<std::size_t>(t);
+    auto& buf = thread_loads_[ut];
+    buf.assign(static_cast<std::size_t>(n), Load{});
+    auto& recs = thread_records_[ut];
+    recs.clear();
+    const auto pairs_here = static_cast<std::size_t>(share(t + 1) - share(t));
+    detail::grow_springs(thread_springs_[ut], pairs_here);
+    if (normals) detail::grow_springs(thread_normals_[ut], pairs_here);
+    detail::PassShare& out = outs[ut];
+    out = {firsts[ut], buf.data(), thread_springs_[ut].data(), thread_normals_[ut].data(), record ? &recs : nullptr};
+    pairs(share(t), share(t + 1), update_history, out);
+#pragma omp barrier
+    std::int64_t at = 0;
+    for (int q = 0; q < t; ++q) at += outs[static_cast<std::size_t>(q)].written;
+    std::copy_n(thread_springs_[ut].begin(), out.written, shear_out_.begin() + at);
+    if (normals) std::copy_n(thread_normals_[ut].begin(), out.written, normal_out_.begin() + at);
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) {
+      Load s{};
+      for (int q = 0; q < nt; ++q)
+        accumulate(s, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
+      accumulate(load_[static_cast<std::size_t>(k)], s);  // onto the body forces already there
+    }
+  }
+  for (const auto& out : outs) *bad |= out.bad;
+  if (record)
+    for (const auto& r : thread_records_) contacts_.insert(contacts_.end(), r.begin(), r.end());
 }
 
 void Simulation::report_blow_up() {

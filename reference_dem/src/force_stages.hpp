@@ -5,6 +5,7 @@
 // With AVX2 and FMA they move whole records as vectors (record_simd.hpp);
 // without, the same stages run one pair at a time.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -42,7 +43,10 @@ struct ContactBlock {
   alignas(64) double overlap[kLanes], fn[kLanes], ftx[kLanes], fty[kLanes], ftz[kLanes];
   alignas(64) double nx[kLanes], ny[kLanes], nz[kLanes];
   alignas(16) std::int32_t at[kLanes];  // position of each contact in the block
+  // Where each contact's last spring is in PassData::shear_in, if it touched.
+  alignas(16) std::int64_t from[kLanes];
   std::uint64_t was[kBlock / 64], now[kBlock / 64];  // touching bits before and after
+  std::int64_t was_before[kBlock / 64];  // the springs before each word of `was`
 };
 
 // What stages 1, 2 and 4 read and write.
@@ -54,8 +58,12 @@ struct PassData {
   const double* __restrict mu;
   std::size_t nmat;
   const NeighborEntry* __restrict ent;
-  ShearSpring* __restrict shear;
-  ShearSpring* __restrict normal_prev;  // YADE's law only: each contact's last n
+  // The springs of the pairs that touched, in entry order, and this pass's
+  // (NeighborList::shear); for YADE's law also their normals, likewise.
+  const ShearSpring* __restrict shear_in;
+  ShearSpring* __restrict shear_out;
+  const ShearSpring* __restrict normal_in;
+  ShearSpring* __restrict normal_out;
   Load* __restrict loads;
   detail::Periodic box;
   std::int64_t n;      // particles
@@ -80,6 +88,26 @@ struct PassData {
 }
 
 inline bool was_touching(const ContactBlock& b, int q) { return (b.was[q >> 6] >> (q & 63)) & 1U; }
+
+// Loads the block's touching bits from entry k0 on, and counts the springs
+// before each word: the block's first is at `first` in shear_in. Returns the
+// count of the block's springs.
+inline std::int64_t load_was(ContactBlock& b, const std::uint64_t* touching, std::int64_t k0, int nb,
+                             std::int64_t first) {
+  std::int64_t r = first;
+  for (int w = 0; w < (nb + 63) / 64; ++w) {
+    b.was[w] = touching[(k0 >> 6) + w];
+    b.was_before[w] = r;
+    r += std::popcount(b.was[w]);
+  }
+  return r - first;
+}
+
+// Where the spring of the block's pair q is in shear_in, while it touches.
+inline std::int64_t spring_of(const ContactBlock& b, int q) {
+  const std::uint64_t below = (std::uint64_t{1} << (q & 63)) - 1U;
+  return b.was_before[q >> 6] + std::popcount(b.was[q >> 6] & below);
+}
 
 // Stage 3's first and last parts, the same for every law. The geometry of
 // contact q: the unit normal, the overlap, R* and m*, with 1/r, R* and m*
@@ -193,7 +221,9 @@ template <bool Tail>
       const std::size_t pm = d.mat[e.i] * d.nmat + d.mat[e.j];
       cf[l] = load(d.coef[pm]);
       mu[l] = d.mu[pm];
-      sh[l] = keep_if(load(d.shear[k0 + at]), was_touching(b, at));
+      const std::int64_t from = spring_of(b, at);
+      b.from[q0 + l] = from;
+      sh[l] = keep_if(load(d.shear_in[from]), was_touching(b, at));
     }
     transpose(pi);
     transpose(pj);
@@ -215,21 +245,22 @@ template <bool Tail>
   }
 }
 
-// Stage 4: forces, torques and history back, contact by contact in order.
-template <bool UpdateHistory>
-[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m,
+// Stage 4: forces and torques back, contact by contact in order, and the
+// springs to shear_out from `out` on: every contact's, updated or not, since
+// the next pass finds them by the bits.
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
                                            const ContactBlock& b) {
   for (int q0 = 0; q0 < m; q0 += 4) {
     __m256d f[4], ti[4], tj[4], sh[4];
     load_transposed(f, &b.fx[q0], &b.fy[q0], &b.fz[q0]);
     load_transposed(ti, &b.tix[q0], &b.tiy[q0], &b.tiz[q0]);
     load_transposed(tj, &b.tjx[q0], &b.tjy[q0], &b.tjz[q0]);
-    if constexpr (UpdateHistory) load_transposed(sh, &b.shx[q0], &b.shy[q0], &b.shz[q0]);
+    load_transposed(sh, &b.shx[q0], &b.shy[q0], &b.shz[q0]);
     const int lanes = std::min(4, m - q0);
     for (int l = 0; l < lanes; ++l) {
       const int at = b.at[q0 + l];
       const NeighborEntry& e = d.ent[k0 + at];
-      if constexpr (UpdateHistory) store(d.shear[k0 + at], sh[l]);
+      store(d.shear_out[out + q0 + l], sh[l]);
       add_force(d.loads[e.i], f[l], ti[l]);
       subtract_force(d.loads[e.j], f[l], tj[l]);
     }
@@ -281,20 +312,20 @@ template <bool UpdateHistory>
     b.ratio[q] = d.coef[pm].ratio_t;
     b.mu[q] = d.mu[pm];
     const bool was = was_touching(b, at);
-    const ShearSpring& s = d.shear[k0 + at];
+    b.from[q] = spring_of(b, at);
+    const ShearSpring& s = d.shear_in[b.from[q]];
     b.shx[q] = was ? s.x : 0.0;
     b.shy[q] = was ? s.y : 0.0;
     b.shz[q] = was ? s.z : 0.0;
   }
 }
 
-template <bool UpdateHistory>
-[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m,
+[[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
                                            const ContactBlock& b) {
   for (int q = 0; q < m; ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
-    if constexpr (UpdateHistory) d.shear[k0 + at] = ShearSpring{b.shx[q], b.shy[q], b.shz[q], 0.0};
+    d.shear_out[out + q] = ShearSpring{b.shx[q], b.shy[q], b.shz[q], 0.0};
     Load& li = d.loads[e.i];
     li.fx += b.fx[q];
     li.fy += b.fy[q];

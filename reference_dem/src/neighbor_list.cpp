@@ -72,6 +72,7 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
   ny_ = axis(false, 0.0, lo[1], hi[1], y_lo_, inv_wy_);
   nz_ = axis(pz_, d.lz, lo[2], hi[2], z_lo_, inv_wz_);
   choose_numbering();
+  in_cell_order_ = false;
   cell_of_.resize(static_cast<std::size_t>(p.n));
   start_.assign(static_cast<std::size_t>(cell_count()) + 1, 0);
   for (std::int32_t i = 0; i < p.n; ++i) {
@@ -92,12 +93,13 @@ void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) 
 }
 
 // The axis with the most cells is numbered slowest and the one with the
-// fewest fastest, so that a particle's forward neighbours lie within two
-// slices of the slowest axis (a slice: the product of the two smaller
-// counts) ahead of it, but for the pairs across that axis's periodic
-// boundary. The force pass prefetches that far ahead (forward_reach), and the
-// records it touches stay in L2 between their first use as a neighbour and
-// their own row: on the sheared bed tiled to 8.5e5 particles, 41 ms a force
+// fewest fastest, so that a particle's forward neighbours lie within a slice
+// of the slowest axis (a slice: the product of the two smaller counts) and
+// three columns ahead of it, but for the pairs across that axis's periodic
+// boundary; a periodic middle axis is folded (fold()) to keep it so. The
+// force pass prefetches that far ahead (forward_reach), and the records it
+// touches stay in L2 between their first use as a neighbour and their own
+// row: on the sheared bed tiled to 8.5e5 particles, 41 ms a force
 // pass against 58 ms with y slowest (best of 6 alternating rounds). The
 // numbering alone, without the prefetch, changed nothing (docs/design.md §10).
 void CellGrid::choose_numbering() {
@@ -107,17 +109,34 @@ void CellGrid::choose_numbering() {
   std::stable_sort(axes.begin(), axes.end(), [&n](int a, int b) { return n[a] > n[b]; });
   for (int k = 0; k < 3; ++k) axis_of_rank_[k] = axes[k];
   extent_of_rank_ = {n[axes[0]], n[axes[1]], n[axes[2]]};
+  const int middle = axis_of_rank_[1];
+  fold_middle_ = folding_ && (middle == 0 ? px_ : middle == 2 ? pz_ : false) && extent_of_rank_[1] >= 3;
+}
+
+// A periodic middle axis is numbered folded: 0, n-1, 1, n-2, ... Its
+// neighbours across the boundary are then two places apart, as all others
+// are, and not a whole slice: the reach of the forward pairs halves, from
+// two slices to one, and so do the records the prefetch keeps in L2.
+std::int32_t CellGrid::fold(std::int32_t k) const {
+  const std::int32_t n = extent_of_rank_[1];
+  if (!fold_middle_) return k;
+  return 2 * k < n ? 2 * k : 2 * (n - 1 - k) + 1;
+}
+std::int32_t CellGrid::unfold(std::int32_t f) const {
+  const std::int32_t n = extent_of_rank_[1];
+  if (!fold_middle_) return f;
+  return f % 2 == 0 ? f / 2 : n - 1 - (f - 1) / 2;
 }
 
 std::int32_t CellGrid::cell_index(const std::array<std::int32_t, 3>& at) const {
-  return (at[axis_of_rank_[0]] * extent_of_rank_[1] + at[axis_of_rank_[1]]) * extent_of_rank_[2] +
+  return (at[axis_of_rank_[0]] * extent_of_rank_[1] + fold(at[axis_of_rank_[1]])) * extent_of_rank_[2] +
          at[axis_of_rank_[2]];
 }
 
 std::array<std::int32_t, 3> CellGrid::cell_coordinates(std::int32_t c) const {
   std::array<std::int32_t, 3> at{};
   at[axis_of_rank_[2]] = c % extent_of_rank_[2];
-  at[axis_of_rank_[1]] = (c / extent_of_rank_[2]) % extent_of_rank_[1];
+  at[axis_of_rank_[1]] = unfold((c / extent_of_rank_[2]) % extent_of_rank_[1]);
   at[axis_of_rank_[0]] = c / (extent_of_rank_[2] * extent_of_rank_[1]);
   return at;
 }
@@ -143,6 +162,24 @@ void CellGrid::follow_sort() {
     cells[k] = cell_of_[static_cast<std::size_t>(sorted_[k])];
   cell_of_.swap(cells);
   std::iota(sorted_.begin(), sorted_.end(), 0);
+  in_cell_order_ = true;
+}
+
+// With the particles in cell order, the cells from c on among its
+// neighbours are a few runs of consecutive cells: along the fastest axis
+// three neighbouring cells are one run.
+void CellGrid::forward_runs(std::int32_t c, std::vector<std::int32_t>& cells,
+                            std::vector<std::array<std::int32_t, 2>>& runs) const {
+  neighbours(c, cells);
+  std::erase_if(cells, [c](std::int32_t nc) { return nc < c; });
+  std::sort(cells.begin(), cells.end());
+  runs.clear();
+  for (std::size_t a = 0; a < cells.size();) {
+    std::size_t b = a;
+    while (b + 1 < cells.size() && cells[b + 1] == cells[b] + 1) ++b;
+    runs.push_back({cells[a], cells[b]});
+    a = b + 1;
+  }
 }
 
 void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const {
@@ -196,11 +233,21 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
   std::size_t count = 0;
   std::vector<std::int32_t> cells;
   cells.reserve(27);
+  std::vector<std::array<std::int32_t, 2>> runs;
   std::int32_t cached_cell = -1;
+  const bool in_cell_order = grid.in_cell_order();
   for (std::int32_t i = 0; i < p.n; ++i) {
     const std::int32_t c = cell_of[static_cast<std::size_t>(i)];
     if (c != cached_cell) {
-      grid.neighbours(c, cells);
+      if (in_cell_order) {
+        grid.forward_runs(c, cells, runs);
+        for (auto& [lo, hi] : runs) {  // cells to slots
+          lo = start[static_cast<std::size_t>(lo)];
+          hi = start[static_cast<std::size_t>(hi) + 1];
+        }
+      } else {
+        grid.neighbours(c, cells);
+      }
       cached_cell = c;
     }
     if (out.size() < count + headroom) out.resize(2 * (count + headroom));
@@ -209,30 +256,40 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
     const bool wall_i = p.group[i] != 0;
     // Each pair once: from the lower of the two cells, or within a cell
     // from the lower particle. The pair's row is i's, whichever index is lower.
+    auto candidate = [&](std::int32_t j, bool keep_order) {
+      double dx = xi - at.x(j);
+      const double dy = yi - at.y(j);
+      double dz = zi - at.z(j);
+      dx = minimum_image(dx, d.lx, inv_lx);
+      dz = minimum_image(dz, d.lz, inv_lz);
+      const double cut = ri + at.r(j);
+      const bool keep = (dx * dx + dy * dy + dz * dz < cut * cut) & keep_order & !(wall_i && p.group[j] != 0);
+      NeighborEntry& en = dst[count];
+      en.j = j;
+      en.i = i;
+      count += keep ? 1 : 0;
+    };
+    if (in_cell_order) {
+      // The forward cells' particles are a few runs of slots, all past i.
+      for (const auto& [lo, hi] : runs)
+        for (std::int32_t j = std::max(lo, i + 1); j < hi; ++j) candidate(j, true);
+      list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);
+      continue;
+    }
     for (const std::int32_t nc : cells) {
       if (nc < c) continue;
       const std::int32_t b = start[static_cast<std::size_t>(nc)];
       const std::int32_t e = start[static_cast<std::size_t>(nc) + 1];
       for (std::int32_t k = b; k < e; ++k) {
         const std::int32_t j = sorted[static_cast<std::size_t>(k)];
-        double dx = xi - at.x(j);
-        const double dy = yi - at.y(j);
-        double dz = zi - at.z(j);
-        dx = minimum_image(dx, d.lx, inv_lx);
-        dz = minimum_image(dz, d.lz, inv_lz);
-        const double cut = ri + at.r(j);
-        const bool keep = (dx * dx + dy * dy + dz * dz < cut * cut) & (nc != c || j > i) &
-                          !(wall_i && p.group[j] != 0);
-        NeighborEntry& en = dst[count];
-        en.j = j;
-        en.i = i;
-        count += keep ? 1 : 0;
+        candidate(j, nc != c || j > i);
       }
     }
     list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);
   }
   out.resize(count);
-  list.shear.assign(count, ShearSpring{});
+  // No pair is in contact yet, so no spring means anything: the caller
+  // sizes them and carries the history over.
   list.touching.assign(count / 64 + 1, 0);
 }
 

@@ -4,6 +4,7 @@
 // order and the new slot order).
 #include <array>
 #include <cmath>
+#include <cstdlib>
 
 #include "rdem/simulation.hpp"
 #include "simulation_internal.hpp"
@@ -57,13 +58,13 @@ void Simulation::rebuild() {
   std::vector<CarriedContact>& carried = scratch_.carried;
   carried.clear();
   if (list_.offset.size() == pos_.size() + 1) {
-    for (std::size_t k = 0; k < list_.entries.size(); ++k) {
-      if (!list_.in_contact(k)) continue;
+    list_.for_each_contact([&](std::size_t k, std::size_t r) {
       const NeighborEntry& e = list_.entries[k];
+      const ShearSpring& s = list_.shear[r];
       carried.push_back({input_of_slot_[static_cast<std::size_t>(e.i)],
-                         input_of_slot_[static_cast<std::size_t>(e.j)], list_.history(k),
-                         normals ? list_.normal_prev[k] : ShearSpring{}});
-    }
+                         input_of_slot_[static_cast<std::size_t>(e.j)], {s.x, s.y, s.z},
+                         normals ? list_.normal_prev[r] : ShearSpring{}});
+    });
   }
   const double cell = 2.0 * rmax_ + cfg_.skin;
   auto view = [&] {
@@ -79,6 +80,7 @@ void Simulation::rebuild() {
     ++rebuilds_;
     return;
   }
+  grid_.set_folding(pos_.size() >= cfg_.fold_above);
   grid_.assign(view(), dom, cell);
   if (cfg_.reorder) {
     permute(grid_.sorted());
@@ -86,20 +88,40 @@ void Simulation::rebuild() {
   }
   build_neighbor_list(view(), dom, grid_, cfg_.skin, list_);
   prefetch_reach_ = cfg_.reorder && pos_.size() >= cfg_.prefetch_above ? forward_reach(list_, grid_) : -1;
-  list_.normal_prev.assign(normals ? list_.entries.size() : 0, ShearSpring{});
-  for (const auto& c : carried) {
-    double sign = 1.0;
-    const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(c.a)],
-                                      slot_of_input_[static_cast<std::size_t>(c.b)], sign);
-    if (k < 0) continue;
-    // History is the row particle's relative to the other's, and so is the
-    // normal (from the other towards it): both change sign with the row.
-    const auto slot = static_cast<std::size_t>(k);
-    list_.set_history(slot, {sign * c.s[0], sign * c.s[1], sign * c.s[2]});
-    if (normals) list_.normal_prev[slot] = ShearSpring{sign * c.n.x, sign * c.n.y, sign * c.n.z, 0.0};
-  }
+  carry_history(carried, normals);
   drift_bound_ = 0.0;
   ++rebuilds_;
+}
+
+// The carried contacts come in the old list's order. Each is set at its new
+// entry, then packed along the bits, so that the springs are in entry order.
+void Simulation::carry_history(const std::vector<CarriedContact>& carried, bool normals) {
+  const std::size_t pairs = list_.entries.size();
+  detail::grow_springs(list_.shear, pairs);
+  if (normals) detail::grow_springs(list_.normal_prev, pairs);
+  else list_.normal_prev.clear();
+  // Per entry, the carried contact that lands there, +1, negative where the
+  // pair's row changed; only the entries whose bit is set are read.
+  std::vector<std::int32_t>& at = scratch_.carried_at;
+  if (at.size() < pairs) at.resize(pairs);
+  for (std::size_t c = 0; c < carried.size(); ++c) {
+    double sign = 1.0;
+    const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(carried[c].a)],
+                                      slot_of_input_[static_cast<std::size_t>(carried[c].b)], sign);
+    if (k < 0) continue;
+    const auto e = static_cast<std::size_t>(k);
+    at[e] = static_cast<std::int32_t>(c + 1) * (sign > 0.0 ? 1 : -1);
+    list_.touching[e >> 6] |= std::uint64_t{1} << (e & 63);
+  }
+  list_.for_each_contact([&](std::size_t k, std::size_t r) {
+    const std::int32_t code = at[k];
+    const CarriedContact& c = carried[static_cast<std::size_t>(std::abs(code) - 1)];
+    // History is the row particle's relative to the other's, and so is the
+    // normal (from the other towards it): both change sign with the row.
+    const double sign = code > 0 ? 1.0 : -1.0;
+    list_.shear[r] = ShearSpring{sign * c.s[0], sign * c.s[1], sign * c.s[2], 0.0};
+    if (normals) list_.normal_prev[r] = ShearSpring{sign * c.n.x, sign * c.n.y, sign * c.n.z, 0.0};
+  });
 }
 
 }  // namespace rdem

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cstdint>
+#include <vector>
 
 #include "rdem/simulation.hpp"
 
@@ -33,6 +34,25 @@ inline Separation separation(const PosRad& a, const PosRad& c, const Periodic& b
   s.rsq = s.dx * s.dx + s.dy * s.dy + s.dz * s.dz;
   s.radsum = a.r + c.r;
   return s;
+}
+
+// One share of the force pass: where its springs start in the list, the
+// loads it adds onto, and where its contacts' springs (and, for YADE's law,
+// normals) go, in entry order.
+struct PassShare {
+  std::int64_t first = 0;  // NeighborList::rank of the share's first entry
+  Load* loads = nullptr;
+  ShearSpring* springs = nullptr;
+  ShearSpring* normals = nullptr;
+  std::vector<ContactRecord>* records = nullptr;  // when recording
+  std::int64_t written = 0;  // contacts, so springs, written
+  int bad = 0;               // the blow-up flag
+};
+
+// Springs for a pass over `pairs` entries: one per pair at most, and four
+// more, since the last group of four lanes may read one past the last.
+inline void grow_springs(std::vector<ShearSpring>& v, std::size_t pairs) {
+  if (v.size() < pairs + 4) v.resize(pairs + 4);
 }
 
 // f(lo, hi) over a contiguous share of [0, n) per thread.

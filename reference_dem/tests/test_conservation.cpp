@@ -139,6 +139,39 @@ TEST(Conservation, ThreadedRunsAreBitIdenticalAtAFixedThreadCount) {
   EXPECT_EQ(run(), run());
 }
 
+// The threads write their contacts' springs apart and join them in thread
+// order (force_pass.cpp): a spring joined at the wrong place would give a
+// pair another pair's history. Across thread counts only the summation order
+// of the loads differs, so a short run agrees with the serial one far more
+// closely than any misplaced history would allow: 4e-13 of the largest
+// history here, and a join one place off gave an error of the order of it.
+TEST(Conservation, ThreadsKeepEveryContactsHistory) {
+  auto run = [](int threads) {
+    Config c = periodic_config(0.7, 0.5);
+    c.threads = threads;
+    Simulation sim(c, dense_block(true, 8));
+    sim.setup();
+    for (int k = 0; k < 400; ++k) sim.step();
+    return sim;
+  };
+  const Simulation serial = run(1), threaded = run(2);
+  ASSERT_GT(serial.neighbour_count(), 256U) << "too few pairs to split among two threads";
+  EXPECT_GT(serial.rebuilds(), 1);
+  double largest = 0.0, worst = 0.0;
+  std::size_t sliding = 0;
+  for (const auto& [a, b] : serial.neighbour_pairs()) {
+    const auto sa = serial.shear_history(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    const auto sb = threaded.shear_history(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
+    for (std::size_t q = 0; q < 3; ++q) {
+      largest = std::max(largest, std::fabs(sa[q]));
+      worst = std::max(worst, std::fabs(sa[q] - sb[q]));
+    }
+    sliding += sa[0] != 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(sliding, 50U) << "too few contacts carry a history";
+  EXPECT_LT(worst, 1e-6 * largest);
+}
+
 // 2000 steps of a dense block (contacts recorded every 100) under `c`: what
 // a change that must not touch the numbers is compared on.
 auto dense_run(const Config& c) {

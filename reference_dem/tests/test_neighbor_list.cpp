@@ -135,6 +135,38 @@ TEST(NeighbourList, FollowingTheSortEqualsRebinning) {
 // pair points forward and every pair but those wrapped across the slowest
 // axis's periodic boundary lies within the reach. Boxes long in x, in z and
 // in y (the gap axis) put each axis slowest in turn.
+// The springs are kept one per contact, in entry order: entry k's is the one
+// after as many as there are set bits before it, across words.
+TEST(NeighbourList, SpringsAreKeptPerContactInEntryOrder) {
+  NeighborList list;
+  list.entries.resize(200);
+  list.touching.assign(200 / 64 + 1, 0);
+  const std::vector<std::size_t> touching{0, 3, 63, 64, 65, 130, 199};
+  for (std::size_t r = 0; r < touching.size(); ++r) {
+    const std::size_t k = touching[r];
+    list.touching[k >> 6] |= std::uint64_t{1} << (k & 63);
+    list.shear.push_back(ShearSpring{1.0 * static_cast<double>(k), 0.5, -0.5, 0.0});
+  }
+  std::vector<std::size_t> visited;
+  list.for_each_contact([&](std::size_t k, std::size_t r) {
+    EXPECT_EQ(r, visited.size()) << "entry " << k;
+    visited.push_back(k);
+  });
+  EXPECT_EQ(visited, touching);
+  for (std::size_t k = 0; k < 200; ++k) {
+    const auto it = std::find(touching.begin(), touching.end(), k);
+    const auto before = static_cast<std::size_t>(std::count_if(touching.begin(), touching.end(),
+                                                               [k](std::size_t t) { return t < k; }));
+    EXPECT_EQ(list.rank(k), before) << "entry " << k;
+    const auto h = list.history(k);
+    if (it == touching.end()) {
+      EXPECT_EQ(h, (std::array<double, 3>{0.0, 0.0, 0.0})) << "entry " << k;
+    } else {
+      EXPECT_EQ(h, (std::array<double, 3>{static_cast<double>(k), 0.5, -0.5})) << "entry " << k;
+    }
+  }
+}
+
 TEST(NeighbourList, PairsPointForwardWithinTheReach) {
   struct Box {
     double lx, ly, lz;
@@ -180,6 +212,19 @@ TEST(NeighbourList, PairsPointForwardWithinTheReach) {
     // not the whole grid.
     EXPECT_LT(beyond, list.entries.size() / 5);
     EXPECT_LT(reach, n / 2);
+    // The periodic middle axis is numbered folded, so its wrapped pairs are
+    // two columns apart like the others, not up to a slice: no pair but those
+    // across the slowest axis reaches past the next slice's third column
+    // (two along the folded axis, and a wrap along the fastest).
+    const auto& cell = grid.cell_of();
+    const std::int32_t bound = grid.slice_cells() + 3 * grid.column_cells();
+    for (const NeighborEntry& e : list.entries) {
+      const auto& a = gas[static_cast<std::size_t>(e.i)].x;
+      const auto& b = gas[static_cast<std::size_t>(e.j)].x;
+      if (std::abs(a[box.slowest] - b[box.slowest]) > 0.5 * length[box.slowest]) continue;
+      ASSERT_LE(cell[static_cast<std::size_t>(e.j)] - cell[static_cast<std::size_t>(e.i)], bound)
+          << "a pair reaches further than the folded numbering allows";
+    }
     if (box.slowest == 1) {
       EXPECT_EQ(beyond, 0U);  // y is not periodic
     }

@@ -1,8 +1,9 @@
 #pragma once
 // Verlet list from a cell grid. Each pair is stored once, in the row of one
-// of its particles (find looks in both), with a slot for the pair's shear
-// history beside it.
+// of its particles (find looks in both); the pairs in contact have their
+// shear history beside the list, one spring per contact.
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -36,24 +37,41 @@ struct alignas(32) ShearSpring {
 struct NeighborList {
   std::vector<std::int32_t> offset;  // N + 1
   std::vector<NeighborEntry> entries;
-  // Per entry, the shear spring. It means something only while the entry's
-  // bit in `touching` is set (the pair touched at the last force
-  // evaluation): a pair that separates just clears its bit, so the force
-  // pass never writes the slots of the pairs that are apart.
+  // One bit per entry: the pair touched at the last force evaluation. A pair
+  // that separates just clears its bit.
+  std::vector<std::uint64_t> touching;
+  // The shear springs of the entries whose bit is set, in entry order: entry
+  // k's is shear[rank(k)]. Kept per contact rather than per entry, they are
+  // a fifth of the bytes on the quick case's sheared bed (3.4 listed pairs
+  // and 0.7 contacts per particle), and the force pass reads them densely,
+  // in order, where the hardware prefetcher follows. The vector may be
+  // longer than the count of set bits: the rest is room, and means nothing.
   std::vector<ShearSpring> shear;
-  // Per entry, the contact normal of the last force evaluation, for a law
-  // whose history turns with the contact plane (YADE's); empty otherwise.
+  // For a law whose history turns with the contact plane (YADE's), each
+  // contact's normal at the last force evaluation, in the same order as
+  // `shear`; empty otherwise.
   std::vector<ShearSpring> normal_prev;
-  std::vector<std::uint64_t> touching;  // one bit per entry
   [[nodiscard]] std::size_t pairs() const { return entries.size(); }
   [[nodiscard]] bool in_contact(std::size_t k) const { return (touching[k >> 6] >> (k & 63)) & 1U; }
+  // The set bits before entry k: where its spring is while it is in contact.
+  [[nodiscard]] std::size_t rank(std::size_t k) const {
+    std::size_t r = 0;
+    for (std::size_t w = 0; w < (k >> 6); ++w) r += static_cast<std::size_t>(std::popcount(touching[w]));
+    const std::uint64_t below = (std::uint64_t{1} << (k & 63)) - 1U;
+    return r + static_cast<std::size_t>(std::popcount(touching[k >> 6] & below));
+  }
+  // f(k, r) for every entry k in contact, in entry order; r = rank(k).
+  template <class F>
+  void for_each_contact(F&& f) const {
+    std::size_t r = 0;
+    for (std::size_t w = 0; w < touching.size(); ++w)
+      for (std::uint64_t bits = touching[w]; bits != 0; bits &= bits - 1)
+        f(64 * w + static_cast<std::size_t>(std::countr_zero(bits)), r++);
+  }
   [[nodiscard]] std::array<double, 3> history(std::size_t k) const {
     if (!in_contact(k)) return {0.0, 0.0, 0.0};
-    return {shear[k].x, shear[k].y, shear[k].z};
-  }
-  void set_history(std::size_t k, const std::array<double, 3>& s) {
-    shear[k] = ShearSpring{s[0], s[1], s[2], 0.0};
-    touching[k >> 6] |= std::uint64_t{1} << (k & 63);
+    const ShearSpring& s = shear[rank(k)];
+    return {s.x, s.y, s.z};
   }
   // Index of pair (a, b)'s entry, or -1; sign is -1 when it is stored in
   // b's row (its history is then b's displacement relative to a).
@@ -87,6 +105,8 @@ struct ParticleView {
 class CellGrid {
  public:
   void assign(const ParticleView& p, const Domain& d, double cell_size);
+  // Whether assign() numbers a periodic middle axis folded (fold()); on by default.
+  void set_folding(bool on) { folding_ = on; }
   [[nodiscard]] std::int32_t cell_count() const { return nx_ * ny_ * nz_; }
   [[nodiscard]] const std::vector<std::int32_t>& cell_of() const { return cell_of_; }
   [[nodiscard]] const std::vector<std::int32_t>& start() const { return start_; }
@@ -95,14 +115,24 @@ class CellGrid {
   // After the caller has permuted the particles into sorted() order, the
   // grid follows it without a second pass over the positions.
   void follow_sort();
+  // Whether the particles are in the grid's cell order (follow_sort).
+  [[nodiscard]] bool in_cell_order() const { return in_cell_order_; }
   // Distinct neighbouring cells (including c itself) of cell c.
   void neighbours(std::int32_t c, std::vector<std::int32_t>& out) const;
+  // Those from c on, as runs of consecutive cells [first, last]: with the
+  // particles in cell order, a few runs of slots. `scratch` is the caller's.
+  void forward_runs(std::int32_t c, std::vector<std::int32_t>& scratch,
+                    std::vector<std::array<std::int32_t, 2>>& runs) const;
   // Cells per layer of the slowest-numbered axis.
   [[nodiscard]] std::int32_t slice_cells() const { return extent_of_rank_[1] * extent_of_rank_[2]; }
+  // Cells along the fastest-numbered axis: a column.
+  [[nodiscard]] std::int32_t column_cells() const { return extent_of_rank_[2]; }
 
  private:
   void choose_numbering();
   [[nodiscard]] std::int32_t cell_index(const std::array<std::int32_t, 3>& at) const;
+  [[nodiscard]] std::int32_t fold(std::int32_t k) const;    // the middle axis's numbering
+  [[nodiscard]] std::int32_t unfold(std::int32_t f) const;  // and back
   [[nodiscard]] std::array<std::int32_t, 3> cell_coordinates(std::int32_t c) const;
   std::int32_t nx_ = 1, ny_ = 1, nz_ = 1;
   double x_lo_ = 0, y_lo_ = 0, z_lo_ = 0;
@@ -112,6 +142,9 @@ class CellGrid {
   // their cell counts.
   std::array<int, 3> axis_of_rank_{1, 2, 0};
   std::array<std::int32_t, 3> extent_of_rank_{1, 1, 1};
+  bool folding_ = true;
+  bool fold_middle_ = false;
+  bool in_cell_order_ = false;
   std::vector<std::int32_t> cell_of_, start_, sorted_;
   // Scratch kept between rebuilds: a buffer the size of the particle or
   // cell count, allocated afresh at each rebuild, is a new mapping above

@@ -1,6 +1,6 @@
 #pragma once
 // The time-stepping core: packed particle records, a Verlet list built from
-// cell lists and carrying the shear history in its slots, the design §4 force
+// cell lists and carrying the shear history of its contacts, the design §4 force
 // kernel in vectorised blocks, velocity-Verlet as LIGGGHTS fix nve/sphere,
 // and the shear cell's boundary bodies (frozen bottom wall, rigid top wall).
 // Sources: simulation.cpp (set-up, accessors), integrate.cpp, rebuild.cpp,
@@ -14,6 +14,9 @@
 #include "rdem/particle_records.hpp"
 
 namespace rdem {
+namespace detail {
+struct PassShare;  // simulation_internal.hpp
+}
 
 enum class Group : std::uint8_t {
   free = 0,      // integrated normally
@@ -84,6 +87,12 @@ struct Config {
   // (docs/design.md §10). Needs `reorder`. Timing only: the results are the
   // same either way (a unit test holds them to it).
   std::size_t prefetch_above = 32768;
+  // From this many particles on, a periodic middle axis of the cell grid is
+  // numbered folded (CellGrid::set_folding), which halves how far ahead the
+  // prefetch reaches: 4-5 % off a step at 1e5 and 8.5e5. Below, where the
+  // records fit the caches, it cost 1.5 % at 1e4. It changes the order of
+  // the sums, so a run's last bits.
+  std::size_t fold_above = 32768;
 };
 
 // One contact as written to output (indices are input order).
@@ -190,14 +199,13 @@ class Simulation {
   [[noreturn]] void report_blow_up();
   void refresh_derived_arrays();  // after construction, permutation, gravity change
   void reset_loads(Load* loads) const;
+  // The force pass over the entries [begin, end) (force_pass.cpp).
   template <bool Yade, bool Record, bool UpdateHistory>
-  void force_pairs(std::int64_t begin, std::int64_t end, Load* loads,
-                   std::vector<ContactRecord>* records, int* bad);
+  void force_pairs(std::int64_t begin, std::int64_t end, detail::PassShare& out);
   template <bool Yade>
-  void pairs_of_law(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
-                    std::vector<ContactRecord>* records, int* bad);
-  void pairs(std::int64_t begin, std::int64_t end, Load* loads, bool update_history,
-             std::vector<ContactRecord>* records, int* bad);
+  void pairs_of_law(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out);
+  void pairs(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out);
+  void pairs_threaded(bool update_history, bool record, int* bad);
 
   Config cfg_;
   // Records in slot order (slots are permuted by reordering).
@@ -240,6 +248,7 @@ class Simulation {
     std::array<double, 3> s;
     ShearSpring n;  // the last normal, where the law keeps it
   };
+  void carry_history(const std::vector<CarriedContact>& carried, bool normals);
   // Buffers a rebuild permutes through and carries history in, kept between
   // rebuilds: fresh ones are new mappings above malloc's mmap threshold, and
   // at 1e6 particles their page faults doubled the rebuild's cost.
@@ -251,10 +260,15 @@ class Simulation {
     std::vector<std::uint8_t> byte;
     std::vector<std::int32_t> index;
     std::vector<CarriedContact> carried;
+    std::vector<std::int32_t> carried_at;  // per entry, the carried contact there
   } scratch_;
+  // The force pass writes its contacts' springs (and normals) here, in entry
+  // order, and then swaps them into the list: it reads the last ones as it goes.
+  std::vector<ShearSpring> shear_out_, normal_out_;
   std::vector<ContactRecord> contacts_;
   std::vector<std::vector<Load>> thread_loads_;
   std::vector<std::vector<ContactRecord>> thread_records_;
+  std::vector<std::vector<ShearSpring>> thread_springs_, thread_normals_;
 };
 
 }  // namespace rdem

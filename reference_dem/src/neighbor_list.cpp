@@ -273,16 +273,15 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
       // The forward cells' particles are a few runs of slots, all past i.
       for (const auto& [lo, hi] : runs)
         for (std::int32_t j = std::max(lo, i + 1); j < hi; ++j) candidate(j, true);
-      list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);
-      continue;
-    }
-    for (const std::int32_t nc : cells) {
-      if (nc < c) continue;
-      const std::int32_t b = start[static_cast<std::size_t>(nc)];
-      const std::int32_t e = start[static_cast<std::size_t>(nc) + 1];
-      for (std::int32_t k = b; k < e; ++k) {
-        const std::int32_t j = sorted[static_cast<std::size_t>(k)];
-        candidate(j, nc != c || j > i);
+    } else {
+      for (const std::int32_t nc : cells) {
+        if (nc < c) continue;
+        const std::int32_t b = start[static_cast<std::size_t>(nc)];
+        const std::int32_t e = start[static_cast<std::size_t>(nc) + 1];
+        for (std::int32_t k = b; k < e; ++k) {
+          const std::int32_t j = sorted[static_cast<std::size_t>(k)];
+          candidate(j, nc != c || j > i);
+        }
       }
     }
     list.offset[static_cast<std::size_t>(i) + 1] = static_cast<std::int32_t>(count);

@@ -31,6 +31,13 @@ inline void kick(Motion& m, const Load& l, double dtf) {
 void Simulation::setup() {
   rebuild();
   compute_forces(false, false);
+  // The next rebuild carries these contacts. Its buffer is touched here,
+  // so that its pages fault in the setup and not in the middle of a run.
+  std::vector<CarriedContact>& carried = scratch_.carried;
+  if (carried.empty()) {
+    detail::make_room(carried, list_.rank(list_.entries.size()));
+    carried.clear();
+  }
 }
 
 void Simulation::step(bool record_contacts) {

@@ -58,6 +58,7 @@ void Simulation::rebuild() {
   std::vector<CarriedContact>& carried = scratch_.carried;
   carried.clear();
   if (list_.offset.size() == pos_.size() + 1) {
+    detail::reserve_room(carried, list_.rank(list_.entries.size()));
     list_.for_each_contact([&](std::size_t k, std::size_t r) {
       const NeighborEntry& e = list_.entries[k];
       const ShearSpring& s = list_.shear[r];
@@ -103,7 +104,7 @@ void Simulation::carry_history(const std::vector<CarriedContact>& carried, bool 
   // Per entry, the carried contact that lands there, +1, negative where the
   // pair's row changed; only the entries whose bit is set are read.
   std::vector<std::int32_t>& at = scratch_.carried_at;
-  if (at.size() < pairs) at.resize(pairs);
+  detail::make_room(at, pairs);
   for (std::size_t c = 0; c < carried.size(); ++c) {
     double sign = 1.0;
     const std::int64_t k = list_.find(slot_of_input_[static_cast<std::size_t>(carried[c].a)],

@@ -49,11 +49,27 @@ struct PassShare {
   int bad = 0;               // the blow-up flag
 };
 
+// Makes v at least n long for contents about to be rewritten. A vector
+// grown past its capacity doubles and copies, and its new pages fault on
+// first touch: at 8.5e5 particles the spring buffers' doubling at the
+// second rebuild cost 1.3 s, 35 steps' worth (docs/design.md §10). So the old
+// buffer goes first, the new one keeps a quarter to spare, and a rebuild
+// that finds a few more pairs than the last reallocates nothing.
+template <class T>
+void reserve_room(std::vector<T>& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  std::vector<T>().swap(v);
+  v.reserve(n + n / 4);
+}
+template <class T>
+void make_room(std::vector<T>& v, std::size_t n) {
+  reserve_room(v, n);
+  if (v.size() < n) v.resize(n);
+}
+
 // Springs for a pass over `pairs` entries: one per pair at most, and four
 // more, since the last group of four lanes may read one past the last.
-inline void grow_springs(std::vector<ShearSpring>& v, std::size_t pairs) {
-  if (v.size() < pairs + 4) v.resize(pairs + 4);
-}
+inline void grow_springs(std::vector<ShearSpring>& v, std::size_t pairs) { make_room(v, pairs + 4); }
 
 // f(lo, hi) over a contiguous share of [0, n) per thread.
 template <class F>

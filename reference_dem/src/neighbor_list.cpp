@@ -36,6 +36,24 @@ double distance2(const ParticleView& p, const Domain& d, std::int32_t i, std::in
   return dx * dx + dy * dy + dz * dz;
 }
 
+// The distinct cells next to k (and k) along one axis of n cells: with
+// fewer than three a periodic axis would otherwise give the same cell twice.
+int distinct_neighbours(std::int32_t k, std::int32_t n, bool periodic, std::int32_t* idx) {
+  int m = 0;
+  for (std::int32_t dk = -1; dk <= 1; ++dk) {
+    std::int32_t v = k + dk;
+    if (periodic) {
+      v = (v + n) % n;
+    } else if (v < 0 || v >= n) {
+      continue;
+    }
+    bool seen = false;
+    for (int q = 0; q < m; ++q) seen = seen || idx[q] == v;
+    if (!seen) idx[m++] = v;
+  }
+  return m;
+}
+
 }  // namespace
 
 void CellGrid::assign(const ParticleView& p, const Domain& d, double cell_size) {
@@ -167,9 +185,17 @@ void CellGrid::follow_sort() {
 
 // With the particles in cell order, the cells from c on among its
 // neighbours are a few runs of consecutive cells: along the fastest axis
-// three neighbouring cells are one run.
+// three neighbouring cells are one run. Where that axis does not wrap, each
+// neighbouring column of the two slower axes gives one run directly. Listing
+// all 27 cells and sorting them took a quarter of a rebuild at 9.4e4
+// particles (docs/design.md §10). Runs are not merged: two runs that touch
+// give the same slots, in the same order, as one.
 void CellGrid::forward_runs(std::int32_t c, std::vector<std::int32_t>& cells,
                             std::vector<std::array<std::int32_t, 2>>& runs) const {
+  if (!periodic(axis_of_rank_[2])) {
+    column_runs(c, runs);
+    return;
+  }
   neighbours(c, cells);
   std::erase_if(cells, [c](std::int32_t nc) { return nc < c; });
   std::sort(cells.begin(), cells.end());
@@ -182,31 +208,37 @@ void CellGrid::forward_runs(std::int32_t c, std::vector<std::int32_t>& cells,
   }
 }
 
+void CellGrid::column_runs(std::int32_t c, std::vector<std::array<std::int32_t, 2>>& runs) const {
+  const std::array<std::int32_t, 3> at = cell_coordinates(c);
+  std::int32_t slow[3], middle[3];
+  const int ns = distinct_neighbours(at[axis_of_rank_[0]], extent_of_rank_[0], periodic(axis_of_rank_[0]), slow);
+  const int nm = distinct_neighbours(at[axis_of_rank_[1]], extent_of_rank_[1], periodic(axis_of_rank_[1]), middle);
+  const std::int32_t n = extent_of_rank_[2];
+  const std::int32_t f = at[axis_of_rank_[2]];
+  const std::int32_t f_lo = std::max(f - 1, 0), f_hi = std::min(f + 1, n - 1);
+  runs.clear();
+  for (int a = 0; a < ns; ++a)
+    for (int b = 0; b < nm; ++b) {
+      // A column behind c's ends before c; c's own starts at c.
+      const std::int32_t column = (slow[a] * extent_of_rank_[1] + fold(middle[b])) * n;
+      const std::int32_t lo = std::max(column + f_lo, c), hi = column + f_hi;
+      if (lo <= hi) runs.push_back({lo, hi});
+    }
+  // At most nine, nearly in order: std::sort's set-up cost more than this.
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    for (std::size_t q = k; q > 0 && runs[q][0] < runs[q - 1][0]; --q) std::swap(runs[q], runs[q - 1]);
+}
+
+bool CellGrid::periodic(int axis) const { return axis == 0 ? px_ : axis == 2 ? pz_ : false; }
+
 void CellGrid::neighbours(std::int32_t c, std::vector<std::int32_t>& out) const {
   out.clear();
   const std::array<std::int32_t, 3> at = cell_coordinates(c);
   const std::int32_t cx = at[0], cy = at[1], cz = at[2];
-  // Distinct indices along each axis: with fewer than three cells a periodic
-  // axis would otherwise visit the same cell twice.
-  auto axis = [](std::int32_t k, std::int32_t n, bool periodic, std::int32_t* idx) {
-    int m = 0;
-    for (std::int32_t dk = -1; dk <= 1; ++dk) {
-      std::int32_t v = k + dk;
-      if (periodic) {
-        v = (v + n) % n;
-      } else if (v < 0 || v >= n) {
-        continue;
-      }
-      bool seen = false;
-      for (int q = 0; q < m; ++q) seen = seen || idx[q] == v;
-      if (!seen) idx[m++] = v;
-    }
-    return m;
-  };
   std::int32_t ix[3], iy[3], iz[3];
-  const int mx = axis(cx, nx_, px_, ix);
-  const int my = axis(cy, ny_, false, iy);
-  const int mz = axis(cz, nz_, pz_, iz);
+  const int mx = distinct_neighbours(cx, nx_, px_, ix);
+  const int my = distinct_neighbours(cy, ny_, false, iy);
+  const int mz = distinct_neighbours(cz, nz_, pz_, iz);
   for (int a = 0; a < my; ++a)
     for (int b = 0; b < mz; ++b)
       for (int e = 0; e < mx; ++e) out.push_back(cell_index({ix[e], iy[a], iz[b]}));

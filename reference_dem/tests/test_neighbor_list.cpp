@@ -130,6 +130,45 @@ TEST(NeighbourList, FollowingTheSortEqualsRebinning) {
   EXPECT_EQ(grid.start(), fresh.start());
 }
 
+// forward_runs builds its runs per column where the fastest axis does not
+// wrap; whatever the path, they must expand to exactly the sorted
+// neighbouring cells from the cell on. Boxes of one to eight cells per
+// axis, periodic or not, folded or not, put every axis fastest in turn.
+TEST(NeighbourList, ForwardRunsAreTheSortedNeighboursFromTheCell) {
+  int grids = 0;
+  for (const double lx : {0.025, 0.05, 0.075, 0.2})
+    for (const double ly : {0.03, 0.08, 0.2})
+      for (const double lz : {0.05, 0.1, 0.2})
+        for (const bool periodic : {true, false})
+          for (const bool folding : {true, false}) {
+            auto gas = random_gas(300, lx, ly, lz, 3);
+            gas[0].x = {0.0, 0.0, 0.0};  // the grid spans the whole box
+            gas[1].x = {lx * 0.999, ly, lz * 0.999};
+            std::vector<double> x, y, z, r;
+            for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
+            std::vector<std::uint8_t> g(gas.size(), 0);
+            CellGrid grid;
+            grid.set_folding(folding);
+            grid.assign(ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), static_cast<std::int32_t>(gas.size())},
+                        Domain{lx, lz, periodic, periodic}, 0.025);
+            std::vector<std::int32_t> cells, scratch;
+            std::vector<std::array<std::int32_t, 2>> runs;
+            for (std::int32_t c = 0; c < grid.cell_count(); ++c) {
+              grid.neighbours(c, cells);
+              std::erase_if(cells, [c](std::int32_t nc) { return nc < c; });
+              std::sort(cells.begin(), cells.end());
+              grid.forward_runs(c, scratch, runs);
+              std::vector<std::int32_t> expanded;
+              for (const auto& [lo, hi] : runs)
+                for (std::int32_t k = lo; k <= hi; ++k) expanded.push_back(k);
+              ASSERT_EQ(expanded, cells) << "cell " << c << " of a " << lx << " x " << ly << " x " << lz
+                                         << " box, periodic " << periodic << ", folding " << folding;
+            }
+            ++grids;
+          }
+  EXPECT_EQ(grids, 4 * 3 * 3 * 2 * 2);
+}
+
 // The force pass prefetches each row's records `forward_reach` slots ahead
 // (design §10), which holds only if, with the particles in cell order, every
 // pair points forward and every pair but those wrapped across the slowest

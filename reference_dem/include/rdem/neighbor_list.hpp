@@ -130,6 +130,9 @@ class CellGrid {
 
  private:
   void choose_numbering();
+  [[nodiscard]] bool periodic(int axis) const;
+  // forward_runs where the fastest axis does not wrap: one run per column.
+  void column_runs(std::int32_t c, std::vector<std::array<std::int32_t, 2>>& runs) const;
   [[nodiscard]] std::int32_t cell_index(const std::array<std::int32_t, 3>& at) const;
   [[nodiscard]] std::int32_t fold(std::int32_t k) const;    // the middle axis's numbering
   [[nodiscard]] std::int32_t unfold(std::int32_t f) const;  // and back

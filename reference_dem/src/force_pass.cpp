@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
@@ -269,9 +270,16 @@ void Simulation::pairs_threaded(bool update_history, bool record, int* bad) {
   thread_normals_.resize(static_cast<std::size_t>(nt));
   std::vector<detail::PassShare> outs(static_cast<std::size_t>(nt));
   const auto share = [&](std::int64_t q) { return q == nt ? total : (total * q / nt) & ~std::int64_t{63}; };
-  // Counted before any share rewrites its bits.
+  // Counted before any share rewrites its bits. A share starts on a whole
+  // word, so its first spring is the count of bits in the words before it:
+  // one scan counts them for every share.
   std::vector<std::int64_t> firsts(static_cast<std::size_t>(nt));
-  for (int t = 0; t < nt; ++t) firsts[static_cast<std::size_t>(t)] = static_cast<std::int64_t>(list_.rank(static_cast<std::size_t>(share(t))));
+  std::int64_t bits = 0;
+  std::size_t w = 0;
+  for (int t = 0; t < nt; ++t) {
+    for (const auto upto = static_cast<std::size_t>(share(t)) >> 6; w < upto; ++w) bits += std::popcount(list_.touching[w]);
+    firsts[static_cast<std::size_t>(t)] = bits;
+  }
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();

@@ -12,6 +12,7 @@
 #include <immintrin.h>
 
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 #include "rdem/contact_law.hpp"
@@ -80,9 +81,10 @@ inline __m256d squared_norm(__m256d dx, __m256d dy, __m256d dz) {
 // detail::Periodic in lanes: minimum_image() is d - l rint(d / l).
 struct BoxLanes {
   __m256d lx, inv_lx, lz, inv_lz;
-  explicit BoxLanes(const detail::Periodic& p)
-      : lx(_mm256_set1_pd(p.lx)), inv_lx(_mm256_set1_pd(p.inv_lx)), lz(_mm256_set1_pd(p.lz)),
-        inv_lz(_mm256_set1_pd(p.inv_lz)) {}
+  explicit BoxLanes(const detail::Periodic& p) : BoxLanes(p.lx, p.inv_lx, p.lz, p.inv_lz) {}
+  BoxLanes(double l_x, double inv_l_x, double l_z, double inv_l_z)
+      : lx(_mm256_set1_pd(l_x)), inv_lx(_mm256_set1_pd(inv_l_x)), lz(_mm256_set1_pd(l_z)),
+        inv_lz(_mm256_set1_pd(inv_l_z)) {}
   [[nodiscard]] __m256d image_x(__m256d d) const { return image(d, lx, inv_lx); }
   [[nodiscard]] __m256d image_z(__m256d d) const { return image(d, lz, inv_lz); }
   [[nodiscard]] __m256d distance_squared(__m256d dx, __m256d dy, __m256d dz) const {
@@ -113,6 +115,18 @@ inline int pack_lanes(unsigned bits, int q0, std::int32_t* out) {
   const __m128i order = _mm_load_si128(reinterpret_cast<const __m128i*>(kOrder[bits]));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_add_epi32(order, _mm_set1_epi32(q0)));
   return std::popcount(bits);
+}
+
+// The entries {j0 + l, i} for every set bit l, packed, to out (four of
+// room); returns how many.
+inline int pack_entries(unsigned bits, std::int32_t i, std::int32_t j0, NeighborEntry* out) {
+  static_assert(sizeof(NeighborEntry) == 8 && offsetof(NeighborEntry, j) == 0);
+  alignas(16) std::int32_t lanes[4];
+  const int m = pack_lanes(bits, j0, lanes);
+  const __m256i js = _mm256_cvtepi32_epi64(_mm_load_si128(reinterpret_cast<const __m128i*>(lanes)));
+  const __m256i row = _mm256_set1_epi64x(static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_or_si256(js, row));
+  return m;
 }
 
 // v where keep, else zero (a history that did not survive a separation).

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "rdem/neighbor_list.hpp"
+#include "rdem/particle_records.hpp"
 #include "rdem/simulation.hpp"
 
 namespace rdem {
@@ -167,6 +168,44 @@ TEST(NeighbourList, ForwardRunsAreTheSortedNeighboursFromTheCell) {
             ++grids;
           }
   EXPECT_EQ(grids, 4 * 3 * 3 * 2 * 2);
+}
+
+// Over packed {x, y, z, r} records (the engine's layout) the candidate loop
+// tests four slots at a time; over plain arrays, one. Both must give the same
+// entries in the same order, frozen-frozen exclusions and periodic images
+// included, on a gas dense enough that many pairs sit near the cut.
+TEST(NeighbourList, PackedRecordsGiveTheScalarLoopsList) {
+  const double lx = 0.2, ly = 0.1, lz = 0.15;
+  auto gas = random_gas(4000, lx, ly, lz, 17);
+  CellGrid grid;
+  std::vector<double> x, y, z, r;
+  for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
+  std::vector<std::uint8_t> g;
+  for (const auto& q : gas) g.push_back(q.group == Group::free ? 0 : 1);
+  const Domain d{lx, lz, true, true};
+  const auto n = static_cast<std::int32_t>(gas.size());
+  grid.assign(ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}, d, 0.025);
+  // Into cell order, as the engine keeps its particles.
+  std::vector<PosRad> packed;
+  std::vector<double> sx, sy, sz, sr;
+  std::vector<std::uint8_t> sg;
+  for (const std::int32_t k : grid.sorted()) {
+    const auto u = static_cast<std::size_t>(k);
+    packed.push_back({x[u], y[u], z[u], r[u]});
+    sx.push_back(x[u]), sy.push_back(y[u]), sz.push_back(z[u]), sr.push_back(r[u]), sg.push_back(g[u]);
+  }
+  grid.follow_sort();
+  NeighborList four, one;
+  build_neighbor_list(ParticleView{&packed[0].x, &packed[0].y, &packed[0].z, &packed[0].r, sg.data(), n, 4}, d, grid,
+                      0.004, four);
+  build_neighbor_list(ParticleView{sx.data(), sy.data(), sz.data(), sr.data(), sg.data(), n}, d, grid, 0.004, one);
+  ASSERT_EQ(four.entries.size(), one.entries.size());
+  ASSERT_GT(one.entries.size(), gas.size());
+  for (std::size_t k = 0; k < one.entries.size(); ++k) {
+    ASSERT_EQ(four.entries[k].i, one.entries[k].i) << "entry " << k;
+    ASSERT_EQ(four.entries[k].j, one.entries[k].j) << "entry " << k;
+  }
+  EXPECT_EQ(four.offset, one.offset);
 }
 
 // The force pass prefetches each row's records `forward_reach` slots ahead

@@ -31,11 +31,13 @@ inline void kick(Motion& m, const Load& l, double dtf) {
 void Simulation::setup() {
   rebuild();
   compute_forces(false, false);
-  // The next rebuild carries these contacts. Its buffer is touched here,
-  // so that its pages fault in the setup and not in the middle of a run.
+  // The next rebuild carries these contacts. Where their buffer is short it
+  // is grown and touched here, so that its pages fault in the setup and not
+  // in the middle of a run (docs/design.md §10).
   std::vector<CarriedContact>& carried = scratch_.carried;
-  if (carried.empty()) {
-    detail::make_room(carried, list_.rank(list_.entries.size()));
+  const std::size_t contacts = list_.rank(list_.entries.size());
+  if (carried.capacity() < contacts) {
+    detail::make_room(carried, contacts);
     carried.clear();
   }
 }

@@ -60,12 +60,12 @@ int distinct_neighbours(std::int32_t k, std::int32_t n, bool periodic, std::int3
 // The candidate loop over a run of slots, four at a time, where the view is
 // packed {x, y, z, r} records (the engine's PosRad): the same lanes, the
 // same roundings (minimum image, FMA-contracted squared distance) and so
-// the same list as the scalar loop, at a third of its time. Writes the
-// entries in range from dst[count] on; returns the first j not tested.
-std::int32_t candidate_fours(const ParticleView& p, const Domain& d, std::int32_t i, double skin,
+// the same list as the scalar loop; with the column runs, a rebuild at 1e4
+// takes 23 % less (docs/design.md §10). Writes the entries in range from
+// dst[count] on; returns the first j not tested.
+std::int32_t candidate_fours(const ParticleView& p, const simd::BoxLanes& box, std::int32_t i, double skin,
                              std::int32_t j, std::int32_t end, NeighborEntry* dst, std::size_t& count) {
   using namespace simd;
-  const BoxLanes box(d.lx, d.periodic_x ? 1.0 / d.lx : 0.0, d.lz, d.periodic_z ? 1.0 / d.lz : 0.0);
   const double* rec = p.x;
   const __m256d xi = _mm256_set1_pd(rec[4 * std::ptrdiff_t{i}]), yi = _mm256_set1_pd(rec[4 * std::ptrdiff_t{i} + 1]);
   const __m256d zi = _mm256_set1_pd(rec[4 * std::ptrdiff_t{i} + 2]);
@@ -301,6 +301,9 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
   const bool in_cell_order = grid.in_cell_order();
   [[maybe_unused]] const bool packed =
       p.stride == 4 && p.y == p.x + 1 && p.z == p.x + 2 && p.radius == p.x + 3;
+#if RDEM_RECORD_SIMD
+  const simd::BoxLanes box(d.lx, inv_lx, d.lz, inv_lz);
+#endif
   for (std::int32_t i = 0; i < p.n; ++i) {
     const std::int32_t c = cell_of[static_cast<std::size_t>(i)];
     if (c != cached_cell) {
@@ -339,7 +342,7 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
       for (const auto& [lo, hi] : runs) {
         std::int32_t j = std::max(lo, i + 1);
 #if RDEM_RECORD_SIMD
-        if (packed) j = candidate_fours(p, d, i, skin, j, hi, dst, count);
+        if (packed) j = candidate_fours(p, box, i, skin, j, hi, dst, count);
 #endif
         for (; j < hi; ++j) candidate(j, true);
       }

@@ -49,7 +49,8 @@ struct PassShare {
   int bad = 0;               // the blow-up flag
 };
 
-// Makes v at least n long for contents about to be rewritten. A vector
+// Room for n elements whose old contents are no longer needed:
+// reserve_room gives the capacity, make_room also the size. A vector
 // grown past its capacity doubles and copies, and its new pages fault on
 // first touch: at 8.5e5 particles the spring buffers' doubling at the
 // second rebuild cost 1.3 s, 35 steps' worth (docs/design.md §10). So the old

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -80,6 +81,10 @@ template <bool Yade, bool Record, bool UpdateHistory>
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   std::int64_t out = 0;
   std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
+  // With a window, the slots below `done` are written out; the first rows
+  // of the list may have no pairs, and the last slots no row.
+  std::int64_t done = 0;
+  if (d.windowed) done = force::write_out_loads(d, 0, begin < end ? d.ent[begin].i : d.n);
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
@@ -99,10 +104,11 @@ template <bool Yade, bool Record, bool UpdateHistory>
       } else {
         *bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
       }
-      force::scatter(d, k0, m, out, b);
+      force::scatter(d, k0, m, out, done, b);
       if constexpr (Yade) force::scatter_normals<UpdateHistory>(d, m, out, b, prev);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
+    if (d.windowed) done = force::write_out_loads(d, done, k0 + nb < end ? d.ent[k0 + nb].i : d.n);
     if constexpr (Record) {
       for (int q = 0; q < m; ++q) {
         const NeighborEntry& e = d.ent[k0 + b.at[q]];
@@ -171,10 +177,7 @@ void injected_superlinear_cost(std::size_t n) {
 
 }  // namespace
 
-void Simulation::reset_loads(Load* loads) const {
-  const std::size_t n = pos_.size();
-  for (std::size_t i = 0; i < n; ++i) reset_load(loads[i], mot_[i].body_fy);
-}
+std::int64_t Simulation::force_block_pairs() { return kBlock; }
 
 bool Simulation::wide_vectors_available() {
 #if RDEM_WIDE_PASS
@@ -186,11 +189,28 @@ bool Simulation::wide_vectors_available() {
 
 template <bool Yade, bool Record, bool UpdateHistory>
 void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassShare& out) {
-  const PassData d{pos_.data(),          mot_.data(),          mat_.data(),
-                   pair_coef_.data(),    pair_mu_.data(),      static_cast<std::size_t>(nmat_),
-                   list_.entries.data(), list_.shear.data(),   out.springs,
-                   list_.normal_prev.data(), out.normals,      out.loads,
-                   detail::Periodic(cfg_), static_cast<std::int64_t>(pos_.size()), prefetch_reach_};
+  const bool windowed = out.ring != nullptr;
+  const PassData d{pos_.data(),
+                   mot_.data(),
+                   mat_.data(),
+                   pair_coef_.data(),
+                   pair_mu_.data(),
+                   static_cast<std::size_t>(nmat_),
+                   list_.entries.data(),
+                   list_.shear.data(),
+                   out.springs,
+                   list_.normal_prev.data(),
+                   out.normals,
+                   out.loads,
+                   windowed ? out.ring : out.loads,
+                   windowed ? window_.slots - 1 : ~std::int64_t{0},
+                   windowed ? window_.slots : std::numeric_limits<std::int64_t>::max(),
+                   far_loads_.data(),
+                   window_.far_from,
+                   windowed,
+                   detail::Periodic(cfg_),
+                   static_cast<std::int64_t>(pos_.size()),
+                   prefetch_reach_};
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
@@ -227,12 +247,8 @@ void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, bool update_
   }
 }
 
-void Simulation::compute_forces(bool update_history, bool record, bool loads_ready) {
-  // Body forces first (gravity in y), then the contacts add to them.
-  if (!loads_ready) {
-    complete_kick();  // it needs the loads about to be reset
-    reset_loads(load_.data());
-  }
+void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
+  if (!kicked) complete_kick();  // it needs the loads about to be written
   if (record) contacts_.clear();
   const bool normals = cfg_.law == ContactLaw::yade;
   const auto total = static_cast<std::int64_t>(list_.entries.size());
@@ -241,11 +257,23 @@ void Simulation::compute_forces(bool update_history, bool record, bool loads_rea
   int bad = 0;
   if (cfg_.threads == 1) {
     detail::PassShare out{0, load_.data(), shear_out_.data(), normal_out_.data(), record ? &contacts_ : nullptr};
+    if (window_.slots > 0) {
+      // Every slot's window entry starts at zero, as a far particle's does.
+      std::fill(load_ring_.begin(), load_ring_.end(), Load{});
+      std::fill(far_loads_.begin(), far_loads_.end(), Load{});
+      out.ring = load_ring_.data();
+    } else if (!loads_zeroed_) {  // the integration did not
+      std::fill(load_.begin(), load_.end(), Load{});
+    }
     pairs(0, total, update_history, out);
+#if RDEM_RECORD_SIMD
+    _mm_sfence();  // the streamed loads are seen before anything after the pass
+#endif
     bad = out.bad;
   } else {
     pairs_threaded(update_history, record, &bad);
   }
+  loads_zeroed_ = false;
   // This pass's springs are the list's now; the last ones are room for the next.
   list_.shear.swap(shear_out_);
   if (normals) list_.normal_prev.swap(normal_out_);
@@ -304,7 +332,7 @@ void Simulation::pairs_threaded(bool update_history, bool record, int* bad) {
       Load s{};
       for (int q = 0; q < nt; ++q)
         accumulate(s, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
-      accumulate(load_[static_cast<std::size_t>(k)], s);  // onto the body forces already there
+      load_[static_cast<std::size_t>(k)] = s;
     }
   }
   for (const auto& out : outs) *bad |= out.bad;

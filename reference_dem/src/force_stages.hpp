@@ -64,11 +64,46 @@ struct PassData {
   ShearSpring* __restrict shear_out;
   const ShearSpring* __restrict normal_in;
   ShearSpring* __restrict normal_out;
-  Load* __restrict loads;
+  Load* __restrict loads;  // where the pass leaves every particle's load, whole
+  // The window the loads are summed in (LoadWindow): slot s's at
+  // ring[s & ring_mask] from the block that first adds to it until its own
+  // row is done, or, for a wrapped pair's far particle, at far[s - far_from]
+  // until the window reaches s. Without a window, ring = loads, ring_mask =
+  // ~0, and ring_slots is too large to reach: the pass adds in place.
+  Load* __restrict ring;
+  std::int64_t ring_mask, ring_slots;
+  Load* __restrict far;
+  std::int64_t far_from;
+  bool windowed;
   detail::Periodic box;
   std::int64_t n;      // particles
   std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
 };
+
+// Slot s's load while it is summed, from a block whose first row is at or
+// past `done` (the slots below are written out).
+[[gnu::always_inline]] inline Load& load_of(const PassData& d, std::int64_t s, std::int64_t done) {
+  return s - done < d.ring_slots ? d.ring[s & d.ring_mask] : d.far[s - d.far_from];
+}
+
+// Writes out the loads of the slots [done, upto), whose rows are all done,
+// and readies their ring entries for the slots one window on. Streaming
+// stores: the loads are next read by the integration, after the whole pass,
+// so bringing their lines in to write them would only cost a read. Returns upto.
+[[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto) {
+  for (; done < upto; ++done) {
+    Load& r = d.ring[done & d.ring_mask];
+#if RDEM_RECORD_SIMD
+    _mm256_stream_pd(&d.loads[done].fx, _mm256_load_pd(&r.fx));
+    _mm256_stream_pd(&d.loads[done].tx, _mm256_load_pd(&r.tx));
+#else
+    d.loads[done] = r;
+#endif
+    const std::int64_t next = done + d.ring_slots;
+    r = next >= d.far_from && next < d.n ? d.far[next - d.far_from] : Load{};
+  }
+  return upto;
+}
 
 // Every pair's second particle lies at most d.reach slots past its row
 // (forward_reach), so asking, in slot order, for the records of every
@@ -79,6 +114,13 @@ struct PassData {
 // prefetches and all (the ctest rdem.prefetch_emitted checks the library).
 [[gnu::always_inline]] inline std::int64_t prefetch_ahead(const PassData& d, std::int64_t from, std::int64_t last) {
   const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + d.reach + 1);
+  if (d.windowed) {  // the loads are summed in the window, not read
+    for (; from < to; ++from) {
+      __builtin_prefetch(&d.pos[from], 0, 2);
+      __builtin_prefetch(&d.mot[from], 0, 2);
+    }
+    return from;
+  }
   for (; from < to; ++from) {
     __builtin_prefetch(&d.pos[from], 0, 2);
     __builtin_prefetch(&d.mot[from], 0, 2);
@@ -249,7 +291,7 @@ template <bool Tail>
 // springs to shear_out from `out` on: every contact's, updated or not, since
 // the next pass finds them by the bits.
 [[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
-                                           const ContactBlock& b) {
+                                           std::int64_t done, const ContactBlock& b) {
   for (int q0 = 0; q0 < m; q0 += 4) {
     __m256d f[4], ti[4], tj[4], sh[4];
     load_transposed(f, &b.fx[q0], &b.fy[q0], &b.fz[q0]);
@@ -261,8 +303,8 @@ template <bool Tail>
       const int at = b.at[q0 + l];
       const NeighborEntry& e = d.ent[k0 + at];
       store(d.shear_out[out + q0 + l], sh[l]);
-      add_force(d.loads[e.i], f[l], ti[l]);
-      subtract_force(d.loads[e.j], f[l], tj[l]);
+      add_force(d.ring[e.i & d.ring_mask], f[l], ti[l]);  // a row is never far
+      subtract_force(load_of(d, e.j, done), f[l], tj[l]);
     }
   }
 }
@@ -321,19 +363,19 @@ template <bool Tail>
 }
 
 [[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
-                                           const ContactBlock& b) {
+                                           std::int64_t done, const ContactBlock& b) {
   for (int q = 0; q < m; ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
     d.shear_out[out + q] = ShearSpring{b.shx[q], b.shy[q], b.shz[q], 0.0};
-    Load& li = d.loads[e.i];
+    Load& li = d.ring[e.i & d.ring_mask];
     li.fx += b.fx[q];
     li.fy += b.fy[q];
     li.fz += b.fz[q];
     li.tx += b.tix[q];
     li.ty += b.tiy[q];
     li.tz += b.tiz[q];
-    Load& lj = d.loads[e.j];
+    Load& lj = load_of(d, e.j, done);
     lj.fx -= b.fx[q];
     lj.fy -= b.fy[q];
     lj.fz -= b.fz[q];

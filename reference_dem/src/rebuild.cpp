@@ -89,9 +89,25 @@ void Simulation::rebuild() {
   }
   build_neighbor_list(view(), dom, grid_, cfg_.skin, list_);
   prefetch_reach_ = cfg_.reorder && pos_.size() >= cfg_.prefetch_above ? forward_reach(list_, grid_) : -1;
+  plan_load_window();
   carry_history(carried, normals);
   drift_bound_ = 0.0;
   ++rebuilds_;
+}
+
+// Where the records stream from memory (the prefetch's condition), one
+// thread sums the loads in a window and writes each out once; at 1e4
+// particles, where they stay in cache, the streaming stores would only push
+// them out of it.
+void Simulation::plan_load_window() {
+  window_ = prefetch_reach_ >= 0 && cfg_.threads == 1
+                ? load_window(list_, static_cast<std::int64_t>(pos_.size()), force_block_pairs())
+                : LoadWindow{};
+  const auto far = static_cast<std::size_t>(window_.slots > 0 ? pos_.size() - static_cast<std::size_t>(window_.far_from) : 0);
+  detail::reserve_room(load_ring_, static_cast<std::size_t>(window_.slots));
+  load_ring_.resize(static_cast<std::size_t>(window_.slots));
+  detail::reserve_room(far_loads_, far);
+  far_loads_.resize(far);
 }
 
 // The carried contacts come in the old list's order. Each is set at its new

@@ -58,6 +58,7 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
   pos_.assign(n, PosRad{});
   mot_.assign(n, Motion{});
   load_.assign(n, Load{});
+  inverse_.assign(n, Inverse{});
   mass_.assign(n, 0.0);
   mat_.assign(n, 0);
   group_.assign(n, 0);
@@ -111,16 +112,13 @@ Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles
 
 void Simulation::set_gravity(const Gravity& gravity) {
   // The last step's pending half kick belongs to the old body forces; the
-  // loads of the current positions then take the new ones, so the next
-  // step's first half kick already feels them, as after LIGGGHTS's setup of
-  // a new run (which recomputes the forces with the new fixes). Otherwise
-  // gravity would start half a kick late.
+  // next step's first half kick then feels the new ones (a kick adds the body
+  // force to the loads), as after LIGGGHTS's setup of a new run, which
+  // recomputes the forces with the new fixes. Otherwise gravity would start
+  // half a kick late.
   complete_kick();
-  std::vector<double> old_fy(mot_.size());
-  for (std::size_t i = 0; i < mot_.size(); ++i) old_fy[i] = mot_[i].body_fy;
   cfg_.gravity = gravity;
   refresh_derived_arrays();
-  for (std::size_t i = 0; i < mot_.size(); ++i) load_[i].fy += mot_[i].body_fy - old_fy[i];
 }
 
 void Simulation::refresh_derived_arrays() {
@@ -132,10 +130,10 @@ void Simulation::refresh_derived_arrays() {
     const bool free = g == kFree;
     const double a = intruder_[i] ? cfg_.gravity.intruder : cfg_.gravity.bed;
     mot_[i].cim = g != kFrozen ? 1.0 / mass_[i] : 0.0;
-    // The force pass starts each load from this, so gravity costs nothing there.
+    // The kick adds this to the contact forces, in the record it streams anyway.
     mot_[i].body_fy = free && a != 0.0 ? -mass_[i] * a : 0.0;
-    load_[i].inv_mass = free ? 1.0 / mass_[i] : 0.0;
-    load_[i].inv_inertia = free ? 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r) : 0.0;
+    inverse_[i].mass = free ? 1.0 / mass_[i] : 0.0;
+    inverse_[i].inertia = free ? 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r) : 0.0;
     if (g == kTop) top_slots_.push_back(static_cast<std::int32_t>(i));
     if (g == kFrozen) bottom_slots_.push_back(static_cast<std::int32_t>(i));
   }

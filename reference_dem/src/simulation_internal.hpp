@@ -45,6 +45,7 @@ struct PassShare {
   ShearSpring* springs = nullptr;
   ShearSpring* normals = nullptr;
   std::vector<ContactRecord>* records = nullptr;  // when recording
+  Load* ring = nullptr;  // the window the loads are summed in, if any (LoadWindow)
   std::int64_t written = 0;  // contacts, so springs, written
   int bad = 0;               // the blow-up flag
 };

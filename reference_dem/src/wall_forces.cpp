@@ -35,8 +35,8 @@ void Simulation::restart_wall_mean() {
 }
 
 void Simulation::accumulate_wall_forces() {
-  // The loads hold the forces of this step's evaluation until the next
-  // step's first half kick resets them.
+  // The loads hold the contact forces of this step's evaluation until the
+  // next step's integration zeroes them or its force pass writes them.
   for (const std::int32_t i : top_slots_) add(wall_sum_.top, load_[static_cast<std::size_t>(i)]);
   for (const std::int32_t i : bottom_slots_) add(wall_sum_.bottom, load_[static_cast<std::size_t>(i)]);
   ++wall_sum_steps_;

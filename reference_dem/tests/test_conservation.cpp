@@ -210,6 +210,43 @@ TEST(Conservation, PrefetchingChangesNoBit) {
   }
 }
 
+// Summing the loads in a window and writing each out once (LoadWindow,
+// with the prefetch) changes no bit either: every contact still adds onto
+// its particles in list order, from zero, the far particles of the pairs
+// wrapped across the slowest axis included. The dense block tiled eight
+// times along x, under gravity, is long enough in x for a window and for
+// wrapped pairs (a block alone has too few slices).
+TEST(Conservation, WindowedLoadsChangeNoBit) {
+  auto run = [](bool windowed, bool wide, std::int64_t* slots) {
+    Config c = periodic_config(0.7, 0.5);
+    const int tiles = 8;
+    c.lx = tiles * kLx;
+    c.gravity = Gravity{9.81, 9.81};
+    c.prefetch_above = windowed ? 0 : static_cast<std::size_t>(-1);
+    c.wide_vectors = wide;
+    std::vector<ParticleInit> all;
+    for (int t = 0; t < tiles; ++t)
+      for (ParticleInit p : dense_block(true, 11 + static_cast<std::uint64_t>(t))) {
+        p.x[0] += t * kLx;
+        all.push_back(p);
+      }
+    Simulation sim(c, all);
+    sim.setup();
+    for (int k = 0; k < 1500; ++k) sim.step(k % 100 == 0);
+    *slots = sim.load_window_slots();
+    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
+  };
+  std::int64_t slots = 0;
+  const auto reference = run(false, false, &slots);
+  EXPECT_EQ(slots, 0);
+  EXPECT_GT(std::get<3>(reference), 2);  // the history crossed rebuilds
+  EXPECT_EQ(run(true, false, &slots), reference);
+  EXPECT_GT(slots, 0) << "the tiled block should be summed in a window";
+  if (Simulation::wide_vectors_available()) {
+    EXPECT_EQ(run(true, true, &slots), reference);
+  }
+}
+
 // The same guarantees under YADE's law: e = 1 and mu = 0 leave its normal
 // force conservative (no damping, so no clamp), and its pass has the same
 // reproducibility.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <set>
@@ -242,6 +243,58 @@ TEST(NeighbourList, SpringsAreKeptPerContactInEntryOrder) {
     } else {
       EXPECT_EQ(h, (std::array<double, 3>{static_cast<double>(k), 0.5, -0.5})) << "entry " << k;
     }
+  }
+}
+
+// The force pass sums each block's loads in a window of LoadWindow::slots
+// from the block's first row (design §10): every pair of a block lies in it
+// but those wrapped across the slowest axis, whose far particles wait apart,
+// at or past far_from, and whose rows all end a window before it. Without
+// the cell order, no window pays.
+TEST(NeighbourList, LoadWindowHoldsEveryBlocksPairs) {
+  const double lx = 0.6, ly = 0.1, lz = 0.15;
+  auto gas = random_gas(3000, lx, ly, lz, 9);
+  const Domain d{lx, lz, true, true};
+  const auto n = static_cast<std::int32_t>(gas.size());
+  std::vector<double> x, y, z, r;
+  std::vector<std::uint8_t> g(gas.size(), 0);
+  auto load = [&] {
+    x.clear(), y.clear(), z.clear(), r.clear();
+    for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
+  };
+  auto view = [&] { return ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}; };
+  load();
+  CellGrid grid;
+  grid.assign(view(), d, 0.025);
+  NeighborList unsorted;
+  build_neighbor_list(view(), d, grid, 0.004, unsorted);
+  EXPECT_EQ(load_window(unsorted, n, 256).slots, 0) << "particles in input order";
+  std::vector<ParticleInit> sorted;
+  for (const std::int32_t k : grid.sorted()) sorted.push_back(gas[static_cast<std::size_t>(k)]);
+  gas = sorted;
+  load();
+  grid.follow_sort();
+  NeighborList list;
+  build_neighbor_list(view(), d, grid, 0.004, list);
+  for (const std::int64_t block : {16, 64, 256, 512}) {
+    const LoadWindow w = load_window(list, n, block);
+    ASSERT_GT(w.slots, 0) << "block " << block;
+    EXPECT_EQ(std::popcount(static_cast<std::uint64_t>(w.slots)), 1);
+    EXPECT_LE(4 * w.slots, n);
+    std::size_t far = 0;
+    for (std::size_t k0 = 0; k0 < list.entries.size(); k0 += static_cast<std::size_t>(block)) {
+      const std::int64_t base = list.entries[k0].i;
+      for (std::size_t k = k0; k < std::min(list.entries.size(), k0 + static_cast<std::size_t>(block)); ++k) {
+        const NeighborEntry& e = list.entries[k];
+        if (e.j - base < w.slots) continue;
+        ++far;
+        ASSERT_GE(e.j, w.far_from) << "entry " << k << " is neither in the window nor far";
+        ASSERT_LE(e.i + w.slots, w.far_from) << "a far pair's row ends inside the window";
+        EXPECT_GT(std::abs(gas[static_cast<std::size_t>(e.i)].x[0] - gas[static_cast<std::size_t>(e.j)].x[0]), 0.5 * lx)
+            << "a far pair that does not wrap across x";
+      }
+    }
+    EXPECT_GT(far, 0U) << "the box is periodic in x: some pairs wrap";
   }
 }
 

@@ -166,6 +166,21 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
 // ahead of its row the force pass finds a particle's records.
 std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid);
 
+// The window the force pass sums the loads in, kept in cache while each
+// particle's load is written out once, whole, when its row is done (docs/
+// design.md §10). With the particles in cell order, every pair that a block
+// of `block` entries adds to lies within `slots` (a power of two) of the
+// block's first row, but those across the periodic boundary of the slowest
+// axis. Their far particles all lie at or past `far_from`, and their rows
+// all end `slots` before it, so their loads can wait apart until the window
+// reaches them. slots == 0: no window pays (a grid of few slices, or
+// particles not in cell order), and the pass adds in place.
+struct LoadWindow {
+  std::int64_t slots = 0;
+  std::int64_t far_from = 0;
+};
+LoadWindow load_window(const NeighborList& list, std::int64_t n, std::int64_t block);
+
 // Brute-force O(N^2) reference for tests.
 std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,
                                                                      const Domain& d,

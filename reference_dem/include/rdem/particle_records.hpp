@@ -17,24 +17,20 @@ struct alignas(64) Motion {
   double wx, wy, wz, body_fy;
 };
 
-// Force and torque accumulators, one line. The fourth lanes hold the
-// integration's inverse mass and inertia (0 for both walls, which move as
-// prescribed): the integration then streams three records and nothing else,
-// and the force pass leaves them alone, since what it adds has a zero there.
+// Force and torque accumulators, one line: the contact forces alone, which
+// the force pass writes whole (the integration adds the body force, so no
+// pass has to reset them). The fourth lanes are zero.
 struct alignas(64) Load {
-  double fx, fy, fz, inv_mass;
-  double tx, ty, tz, inv_inertia;
+  double fx, fy, fz, pad0;
+  double tx, ty, tz, pad1;
 };
 
-// A particle's load before any contact adds to it: its body force in y.
-inline void reset_load(Load& l, double body_fy) {
-  l.fx = 0.0;
-  l.fy = body_fy;
-  l.fz = 0.0;
-  l.tx = 0.0;
-  l.ty = 0.0;
-  l.tz = 0.0;
-}
+// The integration's inverse mass and inertia (0 for both walls, which move
+// as prescribed): apart from Load, so that the force pass need not read a
+// Load to write it.
+struct alignas(16) Inverse {
+  double mass, inertia;
+};
 
 inline void accumulate(Load& to, const Load& from) {
   to.fx += from.fx;
@@ -47,6 +43,6 @@ inline void accumulate(Load& to, const Load& from) {
 
 // The neighbour search reads PosRad as strided doubles.
 static_assert(sizeof(PosRad) == 4 * sizeof(double));
-static_assert(sizeof(Motion) == 64 && sizeof(Load) == 64);
+static_assert(sizeof(Motion) == 64 && sizeof(Load) == 64 && sizeof(Inverse) == 16);
 
 }  // namespace rdem

@@ -84,8 +84,10 @@ struct Config {
   // records as far ahead of the row it works on as its pairs reach
   // (neighbor_list.hpp, forward_reach): at 8.5e5 particles that took 28 % off
   // the force pass, and at 1e5 and below it changed nothing measurable
-  // (docs/design.md §10). Needs `reorder`. Timing only: the results are the
-  // same either way (a unit test holds them to it).
+  // (docs/design.md §10). Needs `reorder`. With one thread, the pass then
+  // also sums the loads in a window and writes each out once (LoadWindow):
+  // 8-10 % off a step at 8.5e5. Timing only: the results are the same
+  // either way (unit tests hold them to it).
   std::size_t prefetch_above = 32768;
   // From this many particles on, a periodic middle axis of the cell grid is
   // numbered folded (CellGrid::set_folding), which halves how far ahead the
@@ -181,9 +183,12 @@ class Simulation {
   [[nodiscard]] std::size_t contact_count() const;
   // Whether this build and CPU can run the force pass eight lanes wide.
   [[nodiscard]] static bool wide_vectors_available();
+  // The window the force pass sums the loads in since the last rebuild
+  // (LoadWindow; 0: none, the loads are added in place). For tests.
+  [[nodiscard]] std::int64_t load_window_slots() const { return window_.slots; }
 
  private:
-  // Kick, drift, zeroed loads with gravity; returns the largest squared
+  // Kick (contact and body forces) and drift; returns the largest squared
   // speed (NaN-sticky through `sum`).
   double initial_integrate(double& sum);
   void final_integrate();
@@ -193,12 +198,18 @@ class Simulation {
   // the arithmetic is unchanged: v + a + a); readers see completed values.
   [[nodiscard]] Motion motion(std::size_t slot) const;
   void complete_kick();
-  void compute_forces(bool update_history, bool record, bool loads_ready = false);
+  // Writes every particle's contact load, whole; `kicked`: the pending half
+  // kick, which needs the last loads, is done.
+  void compute_forces(bool update_history, bool record, bool kicked = false);
   void check_finite(double sum);  // throws BlowUpError naming a non-finite particle
   void permute(const std::vector<std::int32_t>& order);
   [[noreturn]] void report_blow_up();
   void refresh_derived_arrays();  // after construction, permutation, gravity change
-  void reset_loads(Load* loads) const;
+  void plan_load_window();        // after a rebuild
+  // Whether the next force pass adds onto zeroed loads in place (one thread,
+  // no window); the integration then zeroes them as it streams them.
+  [[nodiscard]] bool adds_loads_in_place() const { return cfg_.threads == 1 && window_.slots == 0; }
+  static std::int64_t force_block_pairs();  // the pass's block of entries
   // The force pass over the entries [begin, end) (force_pass.cpp).
   template <bool Yade, bool Record, bool UpdateHistory>
   void force_pairs(std::int64_t begin, std::int64_t end, detail::PassShare& out);
@@ -212,10 +223,11 @@ class Simulation {
   std::vector<PosRad> pos_;
   std::vector<Motion> mot_;
   std::vector<Load> load_;
+  std::vector<Inverse> inverse_;
   std::vector<double> mass_;
-  // Derived per slot, in the records (refresh_derived_arrays): the
-  // integration inverses in Load, the body force and the contact inverse
-  // mass in Motion (0 for frozen: m* = the other's mass, as LIGGGHTS).
+  // Derived per slot (refresh_derived_arrays): the integration inverses,
+  // the body force and the contact inverse mass in Motion (0 for frozen:
+  // m* = the other's mass, as LIGGGHTS).
   std::vector<std::int32_t> top_slots_, bottom_slots_;
   std::vector<law::HertzCoefficients> pair_coef_;
   // Sum over the steps since the last rebuild of dt max|v|: no particle has
@@ -226,6 +238,11 @@ class Simulation {
   NeighborList list_;
   CellGrid grid_;  // kept between rebuilds to reuse its buffers
   std::int64_t prefetch_reach_ = -1;  // forward_reach of the list, or -1: no prefetch
+  // The window the one-thread pass sums the loads in, where one pays
+  // (load_window; with the prefetch), and its entries and far loads.
+  LoadWindow window_;
+  std::vector<Load> load_ring_, far_loads_;
+  bool loads_zeroed_ = false;  // by the integration, for the next pass
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

@@ -43,10 +43,12 @@ endif()
 # The force pass's prefetches are timing only, so no result shows when the
 # compiler drops them, and GCC did: a helper holding nothing but prefetches
 # was judged free of side effects and its calls removed (design §10). This
-# checks the built library for them wherever GCC builds for x86-64.
+# checks the built library for both kinds (prefetcht0 where the loads are
+# summed in a window, prefetcht1 where they are added in place) wherever GCC
+# builds for x86-64.
 if(DEMBENCH_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
    AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP)
   add_test(NAME rdem.prefetch_emitted
-    COMMAND sh -c "'${CMAKE_OBJDUMP}' -d '$<TARGET_FILE:reference_dem>' | grep -q prefetcht1")
+    COMMAND sh -c "'${CMAKE_OBJDUMP}' -d '$<TARGET_FILE:reference_dem>' | grep -o 'prefetcht[01]' | sort -u | wc -l | grep -qx 2")
   set_tests_properties(rdem.prefetch_emitted PROPERTIES LABELS unit)
 endif()

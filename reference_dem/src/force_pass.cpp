@@ -89,8 +89,10 @@ template <bool Yade, bool Record, bool UpdateHistory>
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
     const std::int64_t read = force::load_was(b, touching, k0, nb, first);
-    // Through the next block's rows: a block ahead hides the misses.
-    if (d.reach >= 0) ahead = force::prefetch_ahead(d, ahead, std::min<std::int64_t>(end, k0 + 2 * kBlock) - 1);
+    // Through the rows of the block after next: two blocks ahead hide the
+    // misses. One ahead took 1-2 % more time at 8.5e5 and 9.4e4 particles
+    // (in process, 3 runs of 8 alternating rounds); four, the same.
+    if (d.reach >= 0) ahead = force::prefetch_ahead(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills

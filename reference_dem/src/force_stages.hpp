@@ -305,7 +305,12 @@ template <bool Tail>
     for (int l = 0; l < lanes; ++l) {
       const int at = b.at[q0 + l];
       const NeighborEntry& e = d.ent[k0 + at];
-      store(d.shear_out[out + q0 + l], sh[l]);
+      // Streamed where the loads are: the next pass reads them in order,
+      // from memory, and bringing their lines in to write them costs a read.
+      if (d.windowed)
+        _mm256_stream_pd(&d.shear_out[out + q0 + l].x, sh[l]);
+      else
+        store(d.shear_out[out + q0 + l], sh[l]);
       add_force(d.ring[e.i & d.ring_mask], f[l], ti[l]);  // a row is never far
       subtract_force(load_of(d, e.j, done), f[l], tj[l]);
     }

@@ -71,7 +71,7 @@ template <bool UpdateHistory, bool Record>
 // of the touching bits and threads never share one. The springs of [begin,
 // end) are read from d.shear_in + first and written from d.shear_out on.
 // Returns the count written; ORs the blow-up flag into *bad.
-template <bool Yade, bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 [[gnu::always_inline]] inline std::int64_t pass_blocks(const PassData& d, std::uint64_t* touching,
                                                        const LawConstants& lc, std::int64_t begin,
                                                        std::int64_t end, std::int64_t first,
@@ -84,7 +84,7 @@ template <bool Yade, bool Record, bool UpdateHistory>
   // With a window, the slots below `done` are written out; the first rows
   // of the list may have no pairs, and the last slots no row.
   std::int64_t done = 0;
-  if (d.windowed) done = force::write_out_loads(d, 0, begin < end ? d.ent[begin].i : d.n);
+  if constexpr (Windowed) done = force::write_out_loads(d, 0, begin < end ? d.ent[begin].i : d.n);
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
@@ -106,11 +106,11 @@ template <bool Yade, bool Record, bool UpdateHistory>
       } else {
         *bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
       }
-      force::scatter(d, k0, m, out, done, b);
+      force::scatter<Windowed>(d, k0, m, out, done, b);
       if constexpr (Yade) force::scatter_normals<UpdateHistory>(d, m, out, b, prev);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
-    if (d.windowed) done = force::write_out_loads(d, done, k0 + nb < end ? d.ent[k0 + nb].i : d.n);
+    if constexpr (Windowed) done = force::write_out_loads(d, done, k0 + nb < end ? d.ent[k0 + nb].i : d.n);
     if constexpr (Record) {
       for (int q = 0; q < m; ++q) {
         const NeighborEntry& e = d.ent[k0 + b.at[q]];
@@ -136,12 +136,13 @@ template <bool Yade, bool Record, bool UpdateHistory>
 // made at run time, so the build still runs on any AVX2 machine. A build
 // without FMA would contract differently in the two copies, so it has one.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && RDEM_RECORD_SIMD
-template <bool Yade, bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) std::int64_t pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
     std::int64_t end, std::int64_t first, const std::int32_t* input_of_slot,
     std::vector<ContactRecord>* records, int* bad) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, first, input_of_slot, records, bad);
+  return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
+                                                            bad);
 }
 
 bool cpu_has_avx512() {
@@ -155,12 +156,13 @@ bool cpu_has_avx512() {
 #define RDEM_WIDE_PASS 0
 #endif
 
-template <bool Yade, bool Record, bool UpdateHistory>
+template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 std::int64_t pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
                                 std::int64_t begin, std::int64_t end, std::int64_t first,
                                 const std::int32_t* input_of_slot, std::vector<ContactRecord>* records,
                                 int* bad) {
-  return pass_blocks<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, first, input_of_slot, records, bad);
+  return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
+                                                            bad);
 }
 
 #if RDEM_INJECT_SCALING_REGRESSION
@@ -210,21 +212,36 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    far_loads_.data(),
                    window_.far_from,
                    windowed,
+                   inverse_.data(),
                    detail::Periodic(cfg_),
                    static_cast<std::int64_t>(pos_.size()),
                    prefetch_reach_};
+  // The window is a copy of the pass of its own (a steady step's alone), so
+  // that the pass adding in place pays nothing for it: indexing through the
+  // window cost 3 % of a step at 1e4 particles.
+  if constexpr (!Record && UpdateHistory) {
+    if (windowed) {
+      run_pass<Yade, Record, UpdateHistory, true>(d, begin, end, out);
+      return;
+    }
+  }
+  run_pass<Yade, Record, UpdateHistory, false>(d, begin, end, out);
+}
+
+template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
+void Simulation::run_pass(const force::PassData& d, std::int64_t begin, std::int64_t end, detail::PassShare& out) {
   const LawConstants lc{cfg_.dt, cfg_.blowup_overlap_fraction};
   std::uint64_t* touching = list_.touching.data();
   const std::int32_t* input = input_of_slot_.data();
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
-    out.written = pass_blocks_wide<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, out.first, input,
-                                                                out.records, &out.bad);
+    out.written = pass_blocks_wide<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, out.first,
+                                                                          input, out.records, &out.bad);
     return;
   }
 #endif
-  out.written = pass_blocks_narrow<Yade, Record, UpdateHistory>(d, touching, lc, begin, end, out.first, input,
-                                                                out.records, &out.bad);
+  out.written = pass_blocks_narrow<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, out.first,
+                                                                          input, out.records, &out.bad);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out) {
@@ -259,13 +276,13 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
   int bad = 0;
   if (cfg_.threads == 1) {
     detail::PassShare out{0, load_.data(), shear_out_.data(), normal_out_.data(), record ? &contacts_ : nullptr};
-    if (window_.slots > 0) {
+    if (window_.slots > 0 && update_history && !record) {
       // Every slot's window entry starts at zero, as a far particle's does.
       std::fill(load_ring_.begin(), load_ring_.end(), Load{});
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});
       out.ring = load_ring_.data();
-    } else if (!loads_zeroed_) {  // the integration did not
-      std::fill(load_.begin(), load_.end(), Load{});
+    } else if (!loads_cleared_) {  // the integration did not
+      for (Load& l : load_) clear_contacts(l);
     }
     pairs(0, total, update_history, out);
 #if RDEM_RECORD_SIMD
@@ -275,7 +292,7 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
   } else {
     pairs_threaded(update_history, record, &bad);
   }
-  loads_zeroed_ = false;
+  loads_cleared_ = false;
   // This pass's springs are the list's now; the last ones are room for the next.
   list_.shear.swap(shear_out_);
   if (normals) list_.normal_prev.swap(normal_out_);
@@ -331,10 +348,10 @@ void Simulation::pairs_threaded(bool update_history, bool record, int* bad) {
     if (normals) std::copy_n(thread_normals_[ut].begin(), out.written, normal_out_.begin() + at);
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < n; ++k) {
-      Load s{};
+      Load& l = load_[static_cast<std::size_t>(k)];
+      clear_contacts(l);
       for (int q = 0; q < nt; ++q)
-        accumulate(s, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
-      load_[static_cast<std::size_t>(k)] = s;
+        accumulate(l, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
     }
   }
   for (const auto& out : outs) *bad |= out.bad;

@@ -75,6 +75,7 @@ struct PassData {
   Load* __restrict far;
   std::int64_t far_from;
   bool windowed;
+  const Inverse* __restrict inverse;  // the fourth lanes of a load written whole
   detail::Periodic box;
   std::int64_t n;      // particles
   std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
@@ -93,11 +94,14 @@ struct PassData {
 [[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto) {
   for (; done < upto; ++done) {
     Load& r = d.ring[done & d.ring_mask];
+    const Inverse& w = d.inverse[done];
 #if RDEM_RECORD_SIMD
-    _mm256_stream_pd(&d.loads[done].fx, _mm256_load_pd(&r.fx));
-    _mm256_stream_pd(&d.loads[done].tx, _mm256_load_pd(&r.tx));
+    _mm256_stream_pd(&d.loads[done].fx, _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000));
+    _mm256_stream_pd(&d.loads[done].tx, _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000));
 #else
     d.loads[done] = r;
+    d.loads[done].inv_mass = w.mass;
+    d.loads[done].inv_inertia = w.inertia;
 #endif
     const std::int64_t next = done + d.ring_slots;
     r = next >= d.far_from && next < d.n ? d.far[next - d.far_from] : Load{};
@@ -293,6 +297,7 @@ template <bool Tail>
 // Stage 4: forces and torques back, contact by contact in order, and the
 // springs to shear_out from `out` on: every contact's, updated or not, since
 // the next pass finds them by the bits.
+template <bool Windowed>
 [[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
                                            std::int64_t done, const ContactBlock& b) {
   for (int q0 = 0; q0 < m; q0 += 4) {
@@ -307,12 +312,15 @@ template <bool Tail>
       const NeighborEntry& e = d.ent[k0 + at];
       // Streamed where the loads are: the next pass reads them in order,
       // from memory, and bringing their lines in to write them costs a read.
-      if (d.windowed)
+      if constexpr (Windowed) {
         _mm256_stream_pd(&d.shear_out[out + q0 + l].x, sh[l]);
-      else
+        add_force(d.ring[e.i & d.ring_mask], f[l], ti[l]);  // a row is never far
+        subtract_force(load_of(d, e.j, done), f[l], tj[l]);
+      } else {
         store(d.shear_out[out + q0 + l], sh[l]);
-      add_force(d.ring[e.i & d.ring_mask], f[l], ti[l]);  // a row is never far
-      subtract_force(load_of(d, e.j, done), f[l], tj[l]);
+        add_force(d.loads[e.i], f[l], ti[l]);
+        subtract_force(d.loads[e.j], f[l], tj[l]);
+      }
     }
   }
 }
@@ -370,20 +378,21 @@ template <bool Tail>
   }
 }
 
+template <bool Windowed>
 [[gnu::always_inline]] inline void scatter(const PassData& d, std::int64_t k0, int m, std::int64_t out,
                                            std::int64_t done, const ContactBlock& b) {
   for (int q = 0; q < m; ++q) {
     const int at = b.at[q];
     const NeighborEntry& e = d.ent[k0 + at];
     d.shear_out[out + q] = ShearSpring{b.shx[q], b.shy[q], b.shz[q], 0.0};
-    Load& li = d.ring[e.i & d.ring_mask];
+    Load& li = Windowed ? d.ring[e.i & d.ring_mask] : d.loads[e.i];
     li.fx += b.fx[q];
     li.fy += b.fy[q];
     li.fz += b.fz[q];
     li.tx += b.tix[q];
     li.ty += b.tiy[q];
     li.tz += b.tiz[q];
-    Load& lj = load_of(d, e.j, done);
+    Load& lj = Windowed ? load_of(d, e.j, done) : d.loads[e.j];
     lj.fx -= b.fx[q];
     lj.fy -= b.fy[q];
     lj.fz -= b.fz[q];

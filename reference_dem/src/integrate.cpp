@@ -1,9 +1,9 @@
 // Velocity-Verlet as LIGGGHTS fix nve/sphere, one fused pass per half step:
-// the records are streamed once for kick, drift and the speed that bounds
-// the displacement. The loads hold the contact forces alone (the kick adds
-// the body force). A force pass that sums them in a window writes them
-// whole, and they are only read here; one that adds in place finds them
-// zeroed by this same loop (docs/design.md §10).
+// the three records are streamed once for kick, drift and the speed that
+// bounds the displacement. The loads hold the contact forces alone (the
+// kick adds the body force). A force pass that sums them in a window writes
+// them whole, and they are only read here; one that adds in place finds
+// them cleared by this same loop (docs/design.md §10).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -19,8 +19,8 @@ namespace {
 
 // Half kick under the contact forces and the body force; walls have zero
 // inverses and keep their prescribed velocity.
-inline void kick(Motion& m, const Load& l, const Inverse& w, double dtf) {
-  const double dtfm = dtf * w.mass, dti = dtf * w.inertia;
+inline void kick(Motion& m, const Load& l, double dtf) {
+  const double dtfm = dtf * l.inv_mass, dti = dtf * l.inv_inertia;
   m.vx += dtfm * l.fx;
   m.vy += dtfm * (l.fy + m.body_fy);
   m.vz += dtfm * l.fz;
@@ -78,9 +78,8 @@ double Simulation::initial_integrate(double& sum_out) {
   PosRad* __restrict pos = pos_.data();
   Motion* __restrict mot = mot_.data();
   Load* __restrict load = load_.data();
-  const Inverse* __restrict inv = inverse_.data();
   const auto n = static_cast<std::int64_t>(pos_.size());
-  const bool zero = adds_loads_in_place();
+  const bool clear = adds_loads_in_place();
   const bool pending = kick_pending_;
   kick_pending_ = false;
   std::array<double, 256> worsts{}, sums{};
@@ -88,18 +87,18 @@ double Simulation::initial_integrate(double& sum_out) {
     double worst = 0.0, sum = 0.0;
     std::int64_t i = lo;
 #if RDEM_RECORD_SIMD
-    simd::integrate_fours(pos, mot, load, inv, i, hi, dt, pending, zero, worst, sum);
+    simd::integrate_fours(pos, mot, load, i, hi, dt, pending, clear, worst, sum);
 #endif
     for (; i < hi; ++i) {
       Motion& m = mot[i];
       Load& l = load[i];
       PosRad& p = pos[i];
-      if (pending) kick(m, l, inv[i], dtf);  // the last step's second half
-      kick(m, l, inv[i], dtf);
+      if (pending) kick(m, l, dtf);  // the last step's second half
+      kick(m, l, dtf);
       p.x += dt * m.vx;
       p.y += dt * m.vy;
       p.z += dt * m.vz;
-      if (zero) l = Load{};
+      if (clear) clear_contacts(l);
       const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
       sum += v2;  // NaN-sticky, unlike max
       worst = worst > v2 ? worst : v2;
@@ -113,7 +112,7 @@ double Simulation::initial_integrate(double& sum_out) {
     worst = std::max(worst, worsts[t]);
     sum += sums[t];
   }
-  loads_zeroed_ = zero;
+  loads_cleared_ = clear;
   top_pos_[0] += dt * cfg_.top_vx;
   top_pos_[1] += dt * top_vy_;
   sum_out = sum;
@@ -137,7 +136,7 @@ Motion Simulation::motion(std::size_t i) const {
   Motion m = mot_[i];
   if (kick_pending_) {
     const double dtf = 0.5 * cfg_.dt;
-    kick(m, load_[i], inverse_[i], dtf);
+    kick(m, load_[i], dtf);
   }
   return m;
 }
@@ -148,10 +147,9 @@ void Simulation::complete_kick() {
   const double dtf = 0.5 * cfg_.dt;
   Motion* __restrict mot = mot_.data();
   const Load* __restrict load = load_.data();
-  const Inverse* __restrict inv = inverse_.data();
   detail::over_slots(cfg_.threads, static_cast<std::int64_t>(pos_.size()),
                      [&](std::int64_t lo, std::int64_t hi) {
-                       for (std::int64_t i = lo; i < hi; ++i) kick(mot[i], load[i], inv[i], dtf);
+                       for (std::int64_t i = lo; i < hi; ++i) kick(mot[i], load[i], dtf);
                      });
 }
 

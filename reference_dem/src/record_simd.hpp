@@ -152,11 +152,11 @@ inline void subtract_force(Load& l, __m256d f, __m256d t) {
 // lanes add +0.0, which changes nothing, since a sum of contact forces
 // begun at +0.0 is never -0.0.
 inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load* __restrict loads,
-                            const Inverse* __restrict inv, std::int64_t& i, std::int64_t end, double dt,
-                            bool pending, bool zero, double& worst, double& sum) {
+                            std::int64_t& i, std::int64_t end, double dt, bool pending, bool clear,
+                            double& worst, double& sum) {
   const double dtf = 0.5 * dt;
   const __m256d drift = _mm256_setr_pd(dt, dt, dt, 0.0);
-  const __m256d zero4 = _mm256_setzero_pd();
+  const __m256d zero = _mm256_setzero_pd();
   __m256d worst4 = _mm256_setzero_pd(), sum4 = _mm256_setzero_pd();
   for (; i + 4 <= end; i += 4) {
     __m256d v[4];
@@ -164,22 +164,22 @@ inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load
       Motion& m = mot[i + q];
       Load& l = loads[i + q];
       __m256d vel = load_velocity(m), spin = load_spin(m);
-      const __m256d body = _mm256_blend_pd(zero4, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);  // {0, body_fy, 0, 0}
-      const __m256d f = _mm256_blend_pd(_mm256_add_pd(load_force(l), body), zero4, 0b1000);
-      const __m256d t = _mm256_blend_pd(load_torque(l), zero4, 0b1000);
-      const __m256d a = _mm256_set1_pd(dtf * inv[i + q].mass), b = _mm256_set1_pd(dtf * inv[i + q].inertia);
+      const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);  // {0, body_fy, 0, 0}
+      const __m256d f = load_force(l), t = load_torque(l);  // fourth lanes: 1/m, 1/I
+      const __m256d a = _mm256_set1_pd(dtf * l.inv_mass), b = _mm256_set1_pd(dtf * l.inv_inertia);
+      const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000), t3 = _mm256_blend_pd(t, zero, 0b1000);
       if (pending) {
-        vel = _mm256_fmadd_pd(a, f, vel);
-        spin = _mm256_fmadd_pd(b, t, spin);
+        vel = _mm256_fmadd_pd(a, f3, vel);
+        spin = _mm256_fmadd_pd(b, t3, spin);
       }
-      vel = _mm256_fmadd_pd(a, f, vel);
-      spin = _mm256_fmadd_pd(b, t, spin);
+      vel = _mm256_fmadd_pd(a, f3, vel);
+      spin = _mm256_fmadd_pd(b, t3, spin);
       store(pos[i + q], _mm256_fmadd_pd(drift, vel, load(pos[i + q])));
       store_velocity(m, vel);
       store_spin(m, spin);
-      if (zero) {  // for a force pass that adds in place
-        _mm256_store_pd(&l.fx, zero4);
-        _mm256_store_pd(&l.tx, zero4);
+      if (clear) {  // clear_contacts(), for a force pass that adds in place
+        _mm256_store_pd(&l.fx, _mm256_blend_pd(zero, f, 0b1000));
+        _mm256_store_pd(&l.tx, _mm256_blend_pd(zero, t, 0b1000));
       }
       v[q] = vel;
     }

@@ -134,6 +134,8 @@ void Simulation::refresh_derived_arrays() {
     mot_[i].body_fy = free && a != 0.0 ? -mass_[i] * a : 0.0;
     inverse_[i].mass = free ? 1.0 / mass_[i] : 0.0;
     inverse_[i].inertia = free ? 1.0 / (0.4 * mass_[i] * pos_[i].r * pos_[i].r) : 0.0;
+    load_[i].inv_mass = inverse_[i].mass;
+    load_[i].inv_inertia = inverse_[i].inertia;
     if (g == kTop) top_slots_.push_back(static_cast<std::int32_t>(i));
     if (g == kFrozen) bottom_slots_.push_back(static_cast<std::int32_t>(i));
   }

@@ -17,20 +17,32 @@ struct alignas(64) Motion {
   double wx, wy, wz, body_fy;
 };
 
-// Force and torque accumulators, one line: the contact forces alone, which
-// the force pass writes whole (the integration adds the body force, so no
-// pass has to reset them). The fourth lanes are zero.
+// Contact force and torque, one line: the kick adds the body force, so a
+// load is only ever summed from zero. The fourth lanes hold the
+// integration's inverse mass and inertia (0 for both walls, which move as
+// prescribed): the integration then streams three records and nothing
+// else. A force pass that adds in place leaves them alone, since what it
+// adds has a zero there; one that writes the loads whole writes them too.
 struct alignas(64) Load {
-  double fx, fy, fz, pad0;
-  double tx, ty, tz, pad1;
+  double fx, fy, fz, inv_mass;
+  double tx, ty, tz, inv_inertia;
 };
 
-// The integration's inverse mass and inertia (0 for both walls, which move
-// as prescribed): apart from Load, so that the force pass need not read a
-// Load to write it.
+// The inverses again, for a force pass that writes each load whole without
+// reading it first.
 struct alignas(16) Inverse {
   double mass, inertia;
 };
+
+// A load before any contact adds to it; the inverses stay.
+inline void clear_contacts(Load& l) {
+  l.fx = 0.0;
+  l.fy = 0.0;
+  l.fz = 0.0;
+  l.tx = 0.0;
+  l.ty = 0.0;
+  l.tz = 0.0;
+}
 
 inline void accumulate(Load& to, const Load& from) {
   to.fx += from.fx;

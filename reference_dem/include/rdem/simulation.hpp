@@ -14,6 +14,9 @@
 #include "rdem/particle_records.hpp"
 
 namespace rdem {
+namespace force {
+struct PassData;  // force_stages.hpp
+}  // namespace force
 namespace detail {
 struct PassShare;  // simulation_internal.hpp
 }
@@ -206,13 +209,15 @@ class Simulation {
   [[noreturn]] void report_blow_up();
   void refresh_derived_arrays();  // after construction, permutation, gravity change
   void plan_load_window();        // after a rebuild
-  // Whether the next force pass adds onto zeroed loads in place (one thread,
-  // no window); the integration then zeroes them as it streams them.
+  // Whether the next force pass adds onto cleared loads in place (one
+  // thread, no window); the integration then clears them as it streams them.
   [[nodiscard]] bool adds_loads_in_place() const { return cfg_.threads == 1 && window_.slots == 0; }
   static std::int64_t force_block_pairs();  // the pass's block of entries
   // The force pass over the entries [begin, end) (force_pass.cpp).
   template <bool Yade, bool Record, bool UpdateHistory>
   void force_pairs(std::int64_t begin, std::int64_t end, detail::PassShare& out);
+  template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
+  void run_pass(const force::PassData& d, std::int64_t begin, std::int64_t end, detail::PassShare& out);
   template <bool Yade>
   void pairs_of_law(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out);
   void pairs(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out);
@@ -225,9 +230,9 @@ class Simulation {
   std::vector<Load> load_;
   std::vector<Inverse> inverse_;
   std::vector<double> mass_;
-  // Derived per slot (refresh_derived_arrays): the integration inverses,
-  // the body force and the contact inverse mass in Motion (0 for frozen:
-  // m* = the other's mass, as LIGGGHTS).
+  // Derived per slot (refresh_derived_arrays): the integration inverses, in
+  // Load and for the window apart, the body force and the contact inverse
+  // mass in Motion (0 for frozen: m* = the other's mass, as LIGGGHTS).
   std::vector<std::int32_t> top_slots_, bottom_slots_;
   std::vector<law::HertzCoefficients> pair_coef_;
   // Sum over the steps since the last rebuild of dt max|v|: no particle has
@@ -242,7 +247,7 @@ class Simulation {
   // (load_window; with the prefetch), and its entries and far loads.
   LoadWindow window_;
   std::vector<Load> load_ring_, far_loads_;
-  bool loads_zeroed_ = false;  // by the integration, for the next pass
+  bool loads_cleared_ = false;  // by the integration, for the next pass
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

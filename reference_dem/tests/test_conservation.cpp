@@ -210,6 +210,8 @@ TEST(Conservation, PrefetchingChangesNoBit) {
   }
 }
 
+void windowed_loads_change_no_bit(ContactLaw law);
+
 // Summing the loads in a window and writing each out once (LoadWindow,
 // with the prefetch) changes no bit either: every contact still adds onto
 // its particles in list order, from zero, the far particles of the pairs
@@ -217,8 +219,16 @@ TEST(Conservation, PrefetchingChangesNoBit) {
 // times along x, under gravity, is long enough in x for a window and for
 // wrapped pairs (a block alone has too few slices).
 TEST(Conservation, WindowedLoadsChangeNoBit) {
-  auto run = [](bool windowed, bool wide, std::int64_t* slots) {
-    Config c = periodic_config(0.7, 0.5);
+  for (const ContactLaw law : {ContactLaw::liggghts, ContactLaw::yade}) {
+    SCOPED_TRACE(law == ContactLaw::yade ? "YADE's law" : "the common law");
+    windowed_loads_change_no_bit(law);
+  }
+}
+
+// The body of the test above, for one law.
+void windowed_loads_change_no_bit(ContactLaw law) {
+  auto run = [law](bool windowed, bool wide, std::int64_t* slots) {
+    Config c = periodic_config(0.7, 0.5, law);
     const int tiles = 8;
     c.lx = tiles * kLx;
     c.gravity = Gravity{9.81, 9.81};

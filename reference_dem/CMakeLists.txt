@@ -2,6 +2,7 @@
 # OpenMP, std) that knows nothing of dembench::common; the adapter in
 # adapters/reference maps cases and trajectories onto it.
 add_library(reference_dem
+  src/load_window.cpp
   src/neighbor_list.cpp
   src/simulation.cpp
   src/integrate.cpp

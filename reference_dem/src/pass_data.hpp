@@ -1,0 +1,104 @@
+#pragma once
+// What the force pass's stages read and write (PassData), and the two
+// streams it keeps beside the blocks: the prefetch of the particle records
+// ahead of the rows, and the window the loads are summed in and written out
+// from (LoadWindow, docs/design.md §10).
+#include <algorithm>
+#include <cstdint>
+
+#include "rdem/contact_law.hpp"
+#include "rdem/neighbor_list.hpp"
+#include "rdem/particle_records.hpp"
+#include "record_simd.hpp"
+#include "simulation_internal.hpp"
+
+namespace rdem::force {
+
+// What stages 1, 2 and 4 read and write.
+struct PassData {
+  const PosRad* __restrict pos;
+  const Motion* __restrict mot;
+  const std::uint8_t* __restrict mat;
+  const law::HertzCoefficients* __restrict coef;
+  const double* __restrict mu;
+  std::size_t nmat;
+  const NeighborEntry* __restrict ent;
+  // The springs of the pairs that touched, in entry order, and this pass's
+  // (NeighborList::shear); for YADE's law also their normals, likewise.
+  const ShearSpring* __restrict shear_in;
+  ShearSpring* __restrict shear_out;
+  const ShearSpring* __restrict normal_in;
+  ShearSpring* __restrict normal_out;
+  Load* __restrict loads;  // where the pass leaves every particle's load, whole
+  // The window the loads are summed in (LoadWindow): slot s's at
+  // ring[s & ring_mask] from the block that first adds to it until its own
+  // row is done, or, for a wrapped pair's far particle, at far[s - far_from]
+  // until the window reaches s. Without a window, ring = loads, ring_mask =
+  // ~0, and ring_slots is too large to reach: the pass adds in place.
+  Load* __restrict ring;
+  std::int64_t ring_mask, ring_slots;
+  Load* __restrict far;
+  std::int64_t far_from;
+  bool windowed;
+  const Inverse* __restrict inverse;  // the fourth lanes of a load written whole
+  detail::Periodic box;
+  std::int64_t n;      // particles
+  std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
+};
+
+// Slot s's load while it is summed, from a block whose first row is at or
+// past `done` (the slots below are written out).
+[[gnu::always_inline]] inline Load& load_of(const PassData& d, std::int64_t s, std::int64_t done) {
+  return s - done < d.ring_slots ? d.ring[s & d.ring_mask] : d.far[s - d.far_from];
+}
+
+// Writes out the loads of the slots [done, upto), whose rows are all done,
+// and readies their ring entries for the slots one window on. Streaming
+// stores: the loads are next read by the integration, after the whole pass,
+// so bringing their lines in to write them would only cost a read. Returns upto.
+[[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto) {
+  for (; done < upto; ++done) {
+    Load& r = d.ring[done & d.ring_mask];
+    const Inverse& w = d.inverse[done];
+#if RDEM_RECORD_SIMD
+    _mm256_stream_pd(&d.loads[done].fx, _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000));
+    _mm256_stream_pd(&d.loads[done].tx, _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000));
+#else
+    d.loads[done] = r;
+    d.loads[done].inv_mass = w.mass;
+    d.loads[done].inv_inertia = w.inertia;
+#endif
+    const std::int64_t next = done + d.ring_slots;
+    r = next >= d.far_from && next < d.n ? d.far[next - d.far_from] : Load{};
+  }
+  return upto;
+}
+
+// Every pair's second particle lies at most d.reach slots past its row
+// (forward_reach), so asking, in slot order, for the records of every
+// particle up to that far past the row of entry `last` brings each one into
+// L2 before its first use as a neighbour; it stays there until its own row.
+// Returns the next slot to ask for. Always inlined: GCC's IPA judged a helper
+// holding nothing but prefetches free of side effects and dropped its calls,
+// prefetches and all (the ctest rdem.prefetch_emitted checks the library).
+[[gnu::always_inline]] inline std::int64_t prefetch_ahead(const PassData& d, std::int64_t from, std::int64_t last) {
+  const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + d.reach + 1);
+  if (d.windowed) {  // the loads are summed in the window, not read
+    // Into L1 as well (prefetcht0): 0.95 of the step time with prefetcht1
+    // at 8.5e5 particles and 0.94 at 9.4e4 (in process, 8 alternating
+    // rounds, twice at 8.5e5). Measured for this path only.
+    for (; from < to; ++from) {
+      __builtin_prefetch(&d.pos[from], 0, 3);
+      __builtin_prefetch(&d.mot[from], 0, 3);
+    }
+    return from;
+  }
+  for (; from < to; ++from) {
+    __builtin_prefetch(&d.pos[from], 0, 2);
+    __builtin_prefetch(&d.mot[from], 0, 2);
+    __builtin_prefetch(&d.loads[from], 1, 2);
+  }
+  return from;
+}
+
+}  // namespace rdem::force

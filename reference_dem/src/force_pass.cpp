@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -92,7 +91,8 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     // Through the rows of the block after next: two blocks ahead hide the
     // misses. One ahead took 1-2 % more time at 8.5e5 and 9.4e4 particles
     // (in process, 3 runs of 8 alternating rounds); four, the same.
-    if (d.reach >= 0) ahead = force::prefetch_ahead(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
+    if (d.reach >= 0)
+      ahead = force::prefetch_ahead<Windowed>(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -206,12 +206,11 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    list_.normal_prev.data(),
                    out.normals,
                    out.loads,
-                   windowed ? out.ring : out.loads,
-                   windowed ? window_.slots - 1 : ~std::int64_t{0},
-                   windowed ? window_.slots : std::numeric_limits<std::int64_t>::max(),
+                   out.ring,
+                   window_.slots - 1,
+                   window_.slots,
                    far_loads_.data(),
                    window_.far_from,
-                   windowed,
                    inverse_.data(),
                    detail::Periodic(cfg_),
                    static_cast<std::int64_t>(pos_.size()),

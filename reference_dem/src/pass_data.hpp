@@ -30,16 +30,14 @@ struct PassData {
   const ShearSpring* __restrict normal_in;
   ShearSpring* __restrict normal_out;
   Load* __restrict loads;  // where the pass leaves every particle's load, whole
-  // The window the loads are summed in (LoadWindow): slot s's at
-  // ring[s & ring_mask] from the block that first adds to it until its own
-  // row is done, or, for a wrapped pair's far particle, at far[s - far_from]
-  // until the window reaches s. Without a window, ring = loads, ring_mask =
-  // ~0, and ring_slots is too large to reach: the pass adds in place.
+  // The window the loads are summed in (LoadWindow), for the pass's copy
+  // that has one: slot s's at ring[s & ring_mask] from the block that first
+  // adds to it until its own row is done, or, for a wrapped pair's far
+  // particle, at far[s - far_from] until the window reaches s.
   Load* __restrict ring;
   std::int64_t ring_mask, ring_slots;
   Load* __restrict far;
   std::int64_t far_from;
-  bool windowed;
   const Inverse* __restrict inverse;  // the fourth lanes of a load written whole
   detail::Periodic box;
   std::int64_t n;      // particles
@@ -81,9 +79,10 @@ struct PassData {
 // Returns the next slot to ask for. Always inlined: GCC's IPA judged a helper
 // holding nothing but prefetches free of side effects and dropped its calls,
 // prefetches and all (the ctest rdem.prefetch_emitted checks the library).
+template <bool Windowed>
 [[gnu::always_inline]] inline std::int64_t prefetch_ahead(const PassData& d, std::int64_t from, std::int64_t last) {
   const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + d.reach + 1);
-  if (d.windowed) {  // the loads are summed in the window, not read
+  if constexpr (Windowed) {  // the loads are summed in the window, not read
     // Into L1 as well (prefetcht0): 0.95 of the step time with prefetcht1
     // at 8.5e5 particles and 0.94 at 9.4e4 (in process, 8 alternating
     // rounds, twice at 8.5e5). Measured for this path only.

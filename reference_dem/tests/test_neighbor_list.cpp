@@ -30,6 +30,31 @@ std::vector<ParticleInit> random_gas(int n, double lx, double ly, double lz, std
   return p;
 }
 
+// A gas renumbered in the grid's cell order, as a rebuild of the engine
+// does, with its list; `input_order` is the list before the renumbering.
+struct CellOrderedGas {
+  std::vector<ParticleInit> gas;
+  CellGrid grid;
+  NeighborList list, input_order;
+};
+CellOrderedGas in_cell_order(const std::vector<ParticleInit>& input, const Domain& d, double cell, double skin) {
+  CellOrderedGas out;
+  const auto n = static_cast<std::int32_t>(input.size());
+  std::vector<double> x, y, z, r;
+  std::vector<std::uint8_t> g(input.size(), 0);
+  auto view = [&](const std::vector<ParticleInit>& gas) {
+    x.clear(), y.clear(), z.clear(), r.clear();
+    for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
+    return ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n};
+  };
+  out.grid.assign(view(input), d, cell);
+  build_neighbor_list(view(input), d, out.grid, skin, out.input_order);
+  for (const std::int32_t k : out.grid.sorted()) out.gas.push_back(input[static_cast<std::size_t>(k)]);
+  out.grid.follow_sort();
+  build_neighbor_list(view(out.gas), d, out.grid, skin, out.list);
+  return out;
+}
+
 std::vector<std::array<std::int32_t, 2>> brute(const Simulation& sim, double skin) {
   const auto pos = sim.positions();
   const auto n = sim.size();
@@ -253,29 +278,11 @@ TEST(NeighbourList, SpringsAreKeptPerContactInEntryOrder) {
 // the cell order, no window pays.
 TEST(NeighbourList, LoadWindowHoldsEveryBlocksPairs) {
   const double lx = 0.6, ly = 0.1, lz = 0.15;
-  auto gas = random_gas(3000, lx, ly, lz, 9);
-  const Domain d{lx, lz, true, true};
-  const auto n = static_cast<std::int32_t>(gas.size());
-  std::vector<double> x, y, z, r;
-  std::vector<std::uint8_t> g(gas.size(), 0);
-  auto load = [&] {
-    x.clear(), y.clear(), z.clear(), r.clear();
-    for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
-  };
-  auto view = [&] { return ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}; };
-  load();
-  CellGrid grid;
-  grid.assign(view(), d, 0.025);
-  NeighborList unsorted;
-  build_neighbor_list(view(), d, grid, 0.004, unsorted);
-  EXPECT_EQ(load_window(unsorted, n, 256).slots, 0) << "particles in input order";
-  std::vector<ParticleInit> sorted;
-  for (const std::int32_t k : grid.sorted()) sorted.push_back(gas[static_cast<std::size_t>(k)]);
-  gas = sorted;
-  load();
-  grid.follow_sort();
-  NeighborList list;
-  build_neighbor_list(view(), d, grid, 0.004, list);
+  const CellOrderedGas sorted = in_cell_order(random_gas(3000, lx, ly, lz, 9), Domain{lx, lz, true, true}, 0.025, 0.004);
+  const std::vector<ParticleInit>& gas = sorted.gas;
+  const NeighborList& list = sorted.list;
+  const auto n = static_cast<std::int64_t>(gas.size());
+  EXPECT_EQ(load_window(sorted.input_order, n, 256).slots, 0) << "particles in input order";
   for (const std::int64_t block : {16, 64, 256, 512}) {
     const LoadWindow w = load_window(list, n, block);
     ASSERT_GT(w.slots, 0) << "block " << block;
@@ -304,28 +311,12 @@ TEST(NeighbourList, PairsPointForwardWithinTheReach) {
     int slowest;  // the axis with the most cells
   };
   for (const Box box : {Box{0.6, 0.1, 0.15, 0}, Box{0.12, 0.1, 0.5, 2}, Box{0.15, 0.6, 0.12, 1}}) {
-    auto gas = random_gas(3000, box.lx, box.ly, box.lz, 5);
-    std::vector<double> x, y, z, r;
-    std::vector<std::uint8_t> g(gas.size(), 0);
-    auto load = [&] {
-      x.clear(), y.clear(), z.clear(), r.clear();
-      for (const auto& q : gas) {
-        x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
-      }
-    };
-    load();
-    const Domain d{box.lx, box.lz, true, true};
+    const CellOrderedGas sorted =
+        in_cell_order(random_gas(3000, box.lx, box.ly, box.lz, 5), Domain{box.lx, box.lz, true, true}, 0.025, 0.004);
+    const std::vector<ParticleInit>& gas = sorted.gas;
+    const CellGrid& grid = sorted.grid;
+    const NeighborList& list = sorted.list;
     const auto n = static_cast<std::int32_t>(gas.size());
-    auto view = [&] { return ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}; };
-    CellGrid grid;
-    grid.assign(view(), d, 0.025);
-    std::vector<ParticleInit> sorted;
-    for (const std::int32_t k : grid.sorted()) sorted.push_back(gas[static_cast<std::size_t>(k)]);
-    gas = sorted;
-    load();
-    grid.follow_sort();
-    NeighborList list;
-    build_neighbor_list(view(), d, grid, 0.004, list);
     const std::int64_t reach = forward_reach(list, grid);
     const double length[3] = {box.lx, box.ly, box.lz};
     std::size_t beyond = 0;

@@ -15,7 +15,7 @@
 
 namespace rdem {
 namespace force {
-struct PassData;  // force_stages.hpp
+struct PassData;  // pass_data.hpp
 }  // namespace force
 namespace detail {
 struct PassShare;  // simulation_internal.hpp

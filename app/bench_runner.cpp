@@ -204,13 +204,19 @@ BenchResult run_bench(const BenchOptions& o) {
          {"case.name", fmt::format("\"{}-x{}z{}\"", tile_case.name, kx, kz)}},
         fmt::format("{} tiled {}x{}", o.case_file.string(), kx, kz));
     const auto n = static_cast<long long>(state.particles.size());
-    for (const auto& [engine_name, threads, label] : rows) {
-      BenchPoint p;
-      p.engine = label;
-      p.threads = threads;
-      p.n = n;
-      const Case run_case = under_law(c, engine_name);
-      for (int rep = 0; rep < o.repeats; ++rep) {
+    // The repeats take the engines in turn (reference, LIGGGHTS, reference,
+    // ...), so that a slow or fast phase of the machine falls on each alike
+    // rather than on one engine's repeats; the ratios of medians are then
+    // from the same minutes.
+    std::vector<BenchPoint> points(rows.size());
+    for (int rep = 0; rep < o.repeats; ++rep) {
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& [engine_name, threads, label] = rows[k];
+        BenchPoint& p = points[k];
+        p.engine = label;
+        p.threads = threads;
+        p.n = n;
+        const Case run_case = under_law(c, engine_name);
         auto engine = make_engine(engine_under_law(engine_name).engine);
         RunOptions ro;
         ro.threads = threads;
@@ -233,6 +239,8 @@ BenchResult run_bench(const BenchOptions& o) {
                                  label, n, rep + 1, o.repeats, res.timing.steps, res.timing.loop_seconds,
                                  static_cast<double>(n * res.timing.steps) / res.timing.loop_seconds));
       }
+    }
+    for (BenchPoint& p : points) {
       p.median_loop_seconds = median(p.loop_seconds);
       p.particle_steps_per_second = static_cast<double>(p.n * p.steps) / p.median_loop_seconds;
       const auto [lo, hi] = std::minmax_element(p.loop_seconds.begin(), p.loop_seconds.end());

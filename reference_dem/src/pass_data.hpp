@@ -82,20 +82,14 @@ struct PassData {
 template <bool Windowed>
 [[gnu::always_inline]] inline std::int64_t prefetch_ahead(const PassData& d, std::int64_t from, std::int64_t last) {
   const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + d.reach + 1);
-  if constexpr (Windowed) {  // the loads are summed in the window, not read
-    // Into L1 as well (prefetcht0): 0.95 of the step time with prefetcht1
-    // at 8.5e5 particles and 0.94 at 9.4e4 (in process, 8 alternating
-    // rounds, twice at 8.5e5). Measured for this path only.
-    for (; from < to; ++from) {
-      __builtin_prefetch(&d.pos[from], 0, 3);
-      __builtin_prefetch(&d.mot[from], 0, 3);
-    }
-    return from;
-  }
+  // With the window, into L1 as well (prefetcht0): 0.95 of the step time
+  // with prefetcht1 at 8.5e5 particles and 0.94 at 9.4e4 (in process, 8
+  // alternating rounds, twice at 8.5e5). Measured for that copy only.
+  constexpr int kLocality = Windowed ? 3 : 2;
   for (; from < to; ++from) {
-    __builtin_prefetch(&d.pos[from], 0, 2);
-    __builtin_prefetch(&d.mot[from], 0, 2);
-    __builtin_prefetch(&d.loads[from], 1, 2);
+    __builtin_prefetch(&d.pos[from], 0, kLocality);
+    __builtin_prefetch(&d.mot[from], 0, kLocality);
+    if constexpr (!Windowed) __builtin_prefetch(&d.loads[from], 1, 2);  // the window's are not read
   }
   return from;
 }

@@ -47,6 +47,16 @@ if(DEMBENCH_BUILD_TESTS)
   add_test(NAME cli.version COMMAND dembench --version)
   set_tests_properties(cli.version PROPERTIES LABELS unit
     PASS_REGULAR_EXPRESSION "^dembench ${PROJECT_VERSION}\n$")
+  # RDEM_MAX_ISA=avx2 holds reference_dem's force pass to its AVX2 copy,
+  # on an AVX-512 machine too (the cap's point), and never to the AVX-512
+  # one; a build without AVX2 (the asan preset) has only its scalar copy.
+  # Any other value is refused.
+  add_test(NAME cli.engines_reports_the_capped_force_pass COMMAND dembench engines)
+  set_tests_properties(cli.engines_reports_the_capped_force_pass PROPERTIES LABELS unit
+    ENVIRONMENT "RDEM_MAX_ISA=avx2" PASS_REGULAR_EXPRESSION "reference +yes +yes [^\n]*force pass: (avx2|scalar) copy")
+  add_test(NAME cli.engines_refuses_an_unknown_isa COMMAND dembench engines)
+  set_tests_properties(cli.engines_refuses_an_unknown_isa PROPERTIES LABELS unit
+    ENVIRONMENT "RDEM_MAX_ISA=avx3" PASS_REGULAR_EXPRESSION "RDEM_MAX_ISA is 'avx3'. it takes avx2")
   add_test(NAME cli.engines_finds_external_engines COMMAND dembench engines)
   set_tests_properties(cli.engines_finds_external_engines PROPERTIES LABELS engine
     PASS_REGULAR_EXPRESSION "liggghts +yes +[a-z]+ +3\\.8\\.0.*yade +yes +[a-z]+ +2023\\.02a")

@@ -184,6 +184,9 @@ BenchResult run_bench(const BenchOptions& o) {
     if (!a.found || !a.runnable)
       throw EngineError(fmt::format("Engine '{}' cannot be benchmarked: {}", engine_name,
                                     a.found ? "its adapter cannot run cases in this build." : a.reason));
+    // What was timed: each engine's version and, where it says, its build
+    // (for reference_dem, the copy of its force pass).
+    r.environment["engines"][engine_name] = {{"version", a.version}, {"build", a.build}};
     // Refused before any run, not after the first sizes.
     check_supported(engine->capabilities(), under_law(tile_case, engine_name));
   }

@@ -17,6 +17,7 @@ void register_engines(CLI::App& app) {
       std::string details = a.found ? (a.executable.empty() ? info.description : a.executable.string())
                                     : a.reason;
       if (a.found && !a.runnable) details += " (running arrives with its adapter issue)";
+      if (!a.build.empty()) details += "; " + a.build;
       fmt::print("{:<10} {:<7} {:<9} {:<24} {}\n", info.name, a.found ? "yes" : "no",
                  a.runnable ? "yes" : "no", a.version.empty() ? "-" : a.version, details);
     }

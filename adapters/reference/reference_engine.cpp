@@ -10,6 +10,7 @@
 #include "dembench/run_plan.hpp"
 #include "reference_mapping.hpp"
 #include "rdem/shear_cell.hpp"
+#include "rdem/simulation.hpp"
 
 namespace dembench {
 namespace {
@@ -163,6 +164,10 @@ class ReferenceEngine final : public Engine {
     a.runnable = true;
     a.version = reference::engine_version();
     a.reason = "built in (reference_dem, in process)";
+    // Which copy of the force pass runs belongs with any timing of it
+    // (RDEM_MAX_ISA, rdem::Simulation::wide_vectors_available).
+    a.build = reference::translating_errors(
+        [] { return fmt::format("force pass: {} copy", rdem::Simulation::vector_isa()); });
     return a;
   }
   [[nodiscard]] Capabilities capabilities() const override { return reference_capabilities(); }

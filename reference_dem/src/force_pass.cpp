@@ -16,7 +16,10 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "force_law_yade.hpp"
@@ -148,7 +151,7 @@ __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) std::int64_t p
 bool cpu_has_avx512() {
   static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
-                          __builtin_cpu_supports("avx512cd");
+                          __builtin_cpu_supports("avx512cd") && detail::max_isa_allows_avx512();
   return has;
 }
 #define RDEM_WIDE_PASS 1
@@ -182,6 +185,23 @@ void injected_superlinear_cost(std::size_t n) {
 }  // namespace
 
 std::int64_t Simulation::force_block_pairs() { return kBlock; }
+
+// RDEM_MAX_ISA, read where the copy is chosen: as MKL_ENABLE_INSTRUCTIONS
+// does for MKL, it lets one AVX-512 machine time the AVX2 copy too, which
+// is what runs on AVX2-only CPUs (bench/README.md).
+bool detail::max_isa_allows_avx512() {
+  const char* v = std::getenv("RDEM_MAX_ISA");
+  const std::string_view isa = v == nullptr ? "" : v;
+  if (isa.empty() || isa == "avx512") return true;
+  if (isa == "avx2") return false;
+  throw Error("rdem: the environment variable RDEM_MAX_ISA is '" + std::string(isa) +
+              "'; it takes avx2 (the force pass's AVX2 copy only) or avx512 (no cap, the default).");
+}
+
+const char* Simulation::vector_isa() {
+  if (wide_vectors_available()) return "avx512";
+  return RDEM_RECORD_SIMD ? "avx2" : "scalar";
+}
 
 bool Simulation::wide_vectors_available() {
 #if RDEM_WIDE_PASS

@@ -48,6 +48,7 @@ void fill_pair_tables(const std::vector<Material>& materials, std::vector<double
 Simulation::Simulation(Config config, const std::vector<ParticleInit>& particles)
     : cfg_(std::move(config)) {
   check_config(cfg_, particles.size());
+  (void)detail::max_isa_allows_avx512();
   nmat_ = static_cast<int>(cfg_.materials.size());
   if (nmat_ > 255) throw Error("rdem: at most 255 materials are supported.");
   const auto nm = static_cast<std::size_t>(nmat_);

@@ -36,6 +36,12 @@ inline Separation separation(const PosRad& a, const PosRad& c, const Periodic& b
   return s;
 }
 
+// Whether RDEM_MAX_ISA lets the force pass run its AVX-512 copy (unset or
+// avx512: yes; avx2: no); throws Error naming any other value
+// (force_pass.cpp). The Simulation's constructor calls it, so that a bad
+// value fails there and not in the middle of a pass.
+bool max_isa_allows_avx512();
+
 // One share of the force pass: where its springs start in the list, the
 // loads it adds onto, and where its contacts' springs (and, for YADE's law,
 // normals) go, in entry order.

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <tuple>
 
+#include "rdem/error.hpp"
 #include "test_support.hpp"
 
 namespace rdem::test {
@@ -190,6 +193,21 @@ TEST(Conservation, WideVectorsGiveTheSameNumbers) {
     return dense_run(c);
   };
   EXPECT_EQ(run(true), run(false));
+}
+
+// RDEM_MAX_ISA caps the copy of the pass (Simulation::wide_vectors_available);
+// a value it does not know fails the constructor, naming the variable, and
+// not the first pass.
+TEST(Conservation, AnUnknownMaxIsaIsRefused) {
+  ::setenv("RDEM_MAX_ISA", "avx3", 1);
+  try {
+    Simulation sim(periodic_config(0.7, 0.5), {});
+    ADD_FAILURE() << "RDEM_MAX_ISA=avx3 was accepted";
+  } catch (const rdem::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("RDEM_MAX_ISA is 'avx3'"), std::string::npos) << e.what();
+  }
+  ::unsetenv("RDEM_MAX_ISA");
+  EXPECT_NO_THROW(Simulation(periodic_config(0.7, 0.5), {}));
 }
 
 // Prefetching the records a pair reach ahead (Config::prefetch_above) is

@@ -19,6 +19,7 @@ struct Availability {
   std::string version;              // read from the engine itself
   std::filesystem::path executable; // empty for in-process engines
   std::string reason;               // why not found / not runnable
+  std::string build;                // what of its build bears on its speed, where it says (reference: its force pass's copy)
   std::string debian_package;       // which package provides it
   bool runnable = false;            // adapter implemented in this build
 };

@@ -80,8 +80,9 @@ struct Config {
   double blowup_overlap_fraction = 0.3;
   int threads = 1;
   bool reorder = true;  // sort particles by cell at each rebuild (locality)
-  // Run the force pass eight lanes wide where the CPU has AVX-512; the
-  // results are the same either way (a unit test holds them to it).
+  // Run the force pass eight lanes wide where the CPU has AVX-512 and
+  // RDEM_MAX_ISA allows it (wide_vectors_available); the results are the
+  // same either way (a unit test holds them to it).
   bool wide_vectors = true;
   // From this many particles on, the force pass prefetches the particle
   // records as far ahead of the row it works on as its pairs reach
@@ -184,8 +185,14 @@ class Simulation {
   // Pairs in the list that overlap now. For benchmarks: the force pass's
   // work is set by this as much as by the pair count.
   [[nodiscard]] std::size_t contact_count() const;
-  // Whether this build and CPU can run the force pass eight lanes wide.
+  // Whether this build and CPU can run the force pass eight lanes wide and
+  // the environment lets it: RDEM_MAX_ISA=avx2 holds the pass to its AVX2
+  // copy, what AVX2-only CPUs run, so that an AVX-512 machine times both.
+  // Unset or avx512: no cap; any other value: the constructor throws Error.
   [[nodiscard]] static bool wide_vectors_available();
+  // The copy of the force pass a default Config runs here: "avx512", "avx2",
+  // or "scalar" (a build without AVX2 and FMA).
+  [[nodiscard]] static const char* vector_isa();
   // The window the force pass sums the loads in since the last rebuild
   // (LoadWindow; 0: none, the loads are added in place). For tests.
   [[nodiscard]] std::int64_t load_window_slots() const { return window_.slots; }

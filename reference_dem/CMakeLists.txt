@@ -8,6 +8,7 @@ add_library(reference_dem
   src/integrate.cpp
   src/rebuild.cpp
   src/force_pass.cpp
+  src/force_pass_threaded.cpp
   src/shear_cell_build.cpp
   src/shear_protocol.cpp
   src/wall_forces.cpp

@@ -78,15 +78,14 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
                                                        const LawConstants& lc, std::int64_t begin,
                                                        std::int64_t end, std::int64_t first,
                                                        const std::int32_t* input_of_slot,
-                                                       std::vector<ContactRecord>* records, int* bad) {
+                                                       std::vector<ContactRecord>* records, int* bad,
+                                                       force::NextSpeeds* next) {
   ContactBlock b;
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   std::int64_t out = 0;
   std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
-  // With a window, the slots below `done` are written out; the first rows
-  // of the list may have no pairs, and the last slots no row.
-  std::int64_t done = 0;
-  if constexpr (Windowed) done = force::write_out_loads(d, 0, begin < end ? d.ent[begin].i : d.n);
+  force::WindowCursor window;
+  if constexpr (Windowed) window.start(d, begin < end ? d.ent[begin].i : d.n, *next);
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
     const int nb = static_cast<int>(std::min<std::int64_t>(kBlock, end - k0));
     const int words = (nb + 63) / 64;
@@ -96,6 +95,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     // (in process, 3 runs of 8 alternating rounds); four, the same.
     if (d.reach >= 0)
       ahead = force::prefetch_ahead<Windowed>(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
+    if constexpr (Windowed) window.reach(d, d.ent[k0].i);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -109,11 +109,11 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
       } else {
         *bad |= contact_law_block<UpdateHistory, Record>(b, lanes, lc);
       }
-      force::scatter<Windowed>(d, k0, m, out, done, b);
+      force::scatter<Windowed>(d, k0, m, out, window.done, b);
       if constexpr (Yade) force::scatter_normals<UpdateHistory>(d, m, out, b, prev);
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
-    if constexpr (Windowed) done = force::write_out_loads(d, done, k0 + nb < end ? d.ent[k0 + nb].i : d.n);
+    if constexpr (Windowed) window.rows_done(d, k0 + nb < end ? d.ent[k0 + nb].i : d.n, *next);
     if constexpr (Record) {
       for (int q = 0; q < m; ++q) {
         const NeighborEntry& e = d.ent[k0 + b.at[q]];
@@ -143,9 +143,9 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) std::int64_t pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
     std::int64_t end, std::int64_t first, const std::int32_t* input_of_slot,
-    std::vector<ContactRecord>* records, int* bad) {
+    std::vector<ContactRecord>* records, int* bad, force::NextSpeeds* next) {
   return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
-                                                            bad);
+                                                            bad, next);
 }
 
 bool cpu_has_avx512() {
@@ -163,9 +163,9 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 std::int64_t pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
                                 std::int64_t begin, std::int64_t end, std::int64_t first,
                                 const std::int32_t* input_of_slot, std::vector<ContactRecord>* records,
-                                int* bad) {
+                                int* bad, force::NextSpeeds* next) {
   return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
-                                                            bad);
+                                                            bad, next);
 }
 
 #if RDEM_INJECT_SCALING_REGRESSION
@@ -234,7 +234,12 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    inverse_.data(),
                    detail::Periodic(cfg_),
                    static_cast<std::int64_t>(pos_.size()),
-                   prefetch_reach_};
+                   prefetch_reach_,
+                   group_.data(),
+                   cfg_.dt,
+                   window_.span,
+                   windowed && out.front,
+                   windowed && front_pays()};
   // The window is a copy of the pass of its own (a steady step's alone), so
   // that the pass adding in place pays nothing for it: indexing through the
   // window cost 3 % of a step at 1e4 particles.
@@ -255,12 +260,12 @@ void Simulation::run_pass(const force::PassData& d, std::int64_t begin, std::int
 #if RDEM_WIDE_PASS
   if (cfg_.wide_vectors && cpu_has_avx512()) {
     out.written = pass_blocks_wide<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, out.first,
-                                                                          input, out.records, &out.bad);
+                                                                          input, out.records, &out.bad, &out.next);
     return;
   }
 #endif
   out.written = pass_blocks_narrow<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, out.first,
-                                                                          input, out.records, &out.bad);
+                                                                          input, out.records, &out.bad, &out.next);
 }
 
 void Simulation::pairs(std::int64_t begin, std::int64_t end, bool update_history, detail::PassShare& out) {
@@ -285,7 +290,7 @@ void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, bool update_
   }
 }
 
-void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
+void Simulation::compute_forces(bool update_history, bool record, bool kicked, bool at_front) {
   if (!kicked) complete_kick();  // it needs the loads about to be written
   if (record) contacts_.clear();
   const bool normals = cfg_.law == ContactLaw::yade;
@@ -300,6 +305,7 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
       std::fill(load_ring_.begin(), load_ring_.end(), Load{});
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});
       out.ring = load_ring_.data();
+      out.front = at_front;
     } else if (!loads_cleared_) {  // the integration did not
       for (Load& l : load_) clear_contacts(l);
     }
@@ -308,7 +314,13 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
     _mm_sfence();  // the streamed loads are seen before anything after the pass
 #endif
     bad = out.bad;
+    // Only the windowed copy measures, and only the vector build
+    // integrates at the front; any other pass leaves no measure.
+    next_speeds_ready_ = RDEM_RECORD_SIMD && out.ring != nullptr && front_pays();
+    next_worst_ = out.next.worst;
+    next_sum_ = out.next.sum;
   } else {
+    next_speeds_ready_ = false;
     pairs_threaded(update_history, record, &bad);
   }
   loads_cleared_ = false;
@@ -319,63 +331,6 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked) {
 #if RDEM_INJECT_SCALING_REGRESSION
   injected_superlinear_cost(pos_.size());
 #endif
-}
-
-// Each thread owns a contiguous share of the pair stream, starting on a
-// multiple of 64 (whole words of the touching bits), its own load buffer
-// and its own springs. The loads are summed in thread order, so a run is
-// reproducible for a given thread count; the springs are joined in it.
-void Simulation::pairs_threaded(bool update_history, bool record, int* bad) {
-  const auto n = static_cast<std::int64_t>(pos_.size());
-  const int nt = cfg_.threads;
-  const bool normals = cfg_.law == ContactLaw::yade;
-  const auto total = static_cast<std::int64_t>(list_.entries.size());
-  thread_loads_.resize(static_cast<std::size_t>(nt));
-  thread_records_.resize(static_cast<std::size_t>(nt));
-  thread_springs_.resize(static_cast<std::size_t>(nt));
-  thread_normals_.resize(static_cast<std::size_t>(nt));
-  std::vector<detail::PassShare> outs(static_cast<std::size_t>(nt));
-  const auto share = [&](std::int64_t q) { return q == nt ? total : (total * q / nt) & ~std::int64_t{63}; };
-  // Counted before any share rewrites its bits. A share starts on a whole
-  // word, so its first spring is the count of bits in the words before it:
-  // one scan counts them for every share.
-  std::vector<std::int64_t> firsts(static_cast<std::size_t>(nt));
-  std::int64_t bits = 0;
-  std::size_t w = 0;
-  for (int t = 0; t < nt; ++t) {
-    for (const auto upto = static_cast<std::size_t>(share(t)) >> 6; w < upto; ++w) bits += std::popcount(list_.touching[w]);
-    firsts[static_cast<std::size_t>(t)] = bits;
-  }
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const auto ut = static_cast<std::size_t>(t);
-    auto& buf = thread_loads_[ut];
-    buf.assign(static_cast<std::size_t>(n), Load{});
-    auto& recs = thread_records_[ut];
-    recs.clear();
-    const auto pairs_here = static_cast<std::size_t>(share(t + 1) - share(t));
-    detail::grow_springs(thread_springs_[ut], pairs_here);
-    if (normals) detail::grow_springs(thread_normals_[ut], pairs_here);
-    detail::PassShare& out = outs[ut];
-    out = {firsts[ut], buf.data(), thread_springs_[ut].data(), thread_normals_[ut].data(), record ? &recs : nullptr};
-    pairs(share(t), share(t + 1), update_history, out);
-#pragma omp barrier
-    std::int64_t at = 0;
-    for (int q = 0; q < t; ++q) at += outs[static_cast<std::size_t>(q)].written;
-    std::copy_n(thread_springs_[ut].begin(), out.written, shear_out_.begin() + at);
-    if (normals) std::copy_n(thread_normals_[ut].begin(), out.written, normal_out_.begin() + at);
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) {
-      Load& l = load_[static_cast<std::size_t>(k)];
-      clear_contacts(l);
-      for (int q = 0; q < nt; ++q)
-        accumulate(l, thread_loads_[static_cast<std::size_t>(q)][static_cast<std::size_t>(k)]);
-    }
-  }
-  for (const auto& out : outs) *bad |= out.bad;
-  if (record)
-    for (const auto& r : thread_records_) contacts_.insert(contacts_.end(), r.begin(), r.end());
 }
 
 void Simulation::report_blow_up() {

@@ -48,7 +48,34 @@ void Simulation::setup() {
 void Simulation::step(bool record_contacts) {
   if (list_.offset.size() != pos_.size() + 1) setup();
   double sum = 0.0;
-  drift_bound_ += cfg_.dt * std::sqrt(initial_integrate(sum));
+  const bool at_front = next_speeds_ready_ && kick_pending_ && !record_contacts && front_pays();
+  next_speeds_ready_ = false;
+  if (at_front) {
+    // The last windowed pass measured this step's speeds: where they need no
+    // rebuild, the force pass kicks and drifts each slot as it enters its
+    // window, and no separate pass streams the records.
+    double worst = kick_top_wall(sum);
+    worst = std::max(worst, next_worst_);
+    sum += next_sum_;
+    const double bound = drift_bound_ + cfg_.dt * std::sqrt(worst);
+    if (std::isfinite(sum) && !(bound > 0.5 * cfg_.skin)) {
+      drift_bound_ = bound;
+      finish_drift();
+      compute_forces(true, false, true, true);
+      ++steps_at_front_;
+      final_integrate();
+      if (wall_averaging_) accumulate_wall_forces();
+      time_ += cfg_.dt;
+      ++step_;
+      return;
+    }
+    sum = 0.0;
+    drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
+  } else {
+    kick_top_wall(sum);
+    sum = 0.0;
+    drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
+  }
   check_finite(sum);
   // Each particle has moved at most drift_bound_ since the last rebuild, as
   // LIGGGHTS's skin/2 test requires, without keeping the old positions.
@@ -62,19 +89,36 @@ void Simulation::step(bool record_contacts) {
   ++step_;
 }
 
-double Simulation::initial_integrate(double& sum_out) {
-  const double dt = cfg_.dt;
-  const double dtf = 0.5 * dt;
+// The top wall's half kick; its particles then move with the body's
+// velocity. Returns their largest squared speed; adds the squares to `sum`.
+double Simulation::kick_top_wall(double& sum) {
+  const double dtf = 0.5 * cfg_.dt;
   if (cfg_.top_mode == TopWallMode::free_y) top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
-  // The top wall's particles move with the body's velocity; with zero
-  // integration inverses, the one loop moves them and leaves the frozen
-  // ones at rest.
+  // With zero integration inverses, the particles' loop moves them and
+  // leaves the frozen ones at rest.
+  double worst = 0.0;
   for (const std::int32_t i : top_slots_) {
     Motion& m = mot_[static_cast<std::size_t>(i)];
     m.vx = cfg_.top_vx;
     m.vy = top_vy_;
     m.vz = 0.0;
+    const double v2 = std::fma(m.vz, m.vz, std::fma(m.vy, m.vy, m.vx * m.vx));
+    sum += v2;
+    worst = worst > v2 ? worst : v2;
   }
+  return worst;
+}
+
+void Simulation::finish_drift() {
+  kick_pending_ = false;
+  loads_cleared_ = adds_loads_in_place();
+  top_pos_[0] += cfg_.dt * cfg_.top_vx;
+  top_pos_[1] += cfg_.dt * top_vy_;
+}
+
+double Simulation::integrate_particles(double& sum_out) {
+  const double dt = cfg_.dt;
+  const double dtf = 0.5 * dt;
   PosRad* __restrict pos = pos_.data();
   Motion* __restrict mot = mot_.data();
   Load* __restrict load = load_.data();
@@ -99,7 +143,9 @@ double Simulation::initial_integrate(double& sum_out) {
       p.y += dt * m.vy;
       p.z += dt * m.vz;
       if (clear) clear_contacts(l);
-      const double v2 = m.vx * m.vx + m.vy * m.vy + m.vz * m.vz;
+      // As squared_norm in integrate_fours, and as the force pass measures
+      // the next step's speeds (write_out_loads).
+      const double v2 = std::fma(m.vz, m.vz, std::fma(m.vy, m.vy, m.vx * m.vx));
       sum += v2;  // NaN-sticky, unlike max
       worst = worst > v2 ? worst : v2;
     }
@@ -112,9 +158,7 @@ double Simulation::initial_integrate(double& sum_out) {
     worst = std::max(worst, worsts[t]);
     sum += sums[t];
   }
-  loads_cleared_ = clear;
-  top_pos_[0] += dt * cfg_.top_vx;
-  top_pos_[1] += dt * top_vy_;
+  finish_drift();
   sum_out = sum;
   return worst;
 }

@@ -29,7 +29,7 @@ LoadWindow load_window(const NeighborList& list, std::int64_t n, std::int64_t bl
   const auto slots = static_cast<std::int64_t>(std::bit_ceil(static_cast<std::uint64_t>(near + 1)));
   // A window of a quarter of the particles or more saves nothing.
   if (4 * slots > n || (far_row >= 0 && far_row + slots > far_from)) return {};
-  return {slots, far_from};
+  return {slots, far_from, near + 1};
 }
 
 }  // namespace rdem

@@ -4,6 +4,7 @@
 // ahead of the rows, and the window the loads are summed in and written out
 // from (LoadWindow, docs/design.md §10).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "rdem/contact_law.hpp"
@@ -16,8 +17,8 @@ namespace rdem::force {
 
 // What stages 1, 2 and 4 read and write.
 struct PassData {
-  const PosRad* __restrict pos;
-  const Motion* __restrict mot;
+  PosRad* __restrict pos;  // written only by a pass that integrates at its front
+  Motion* __restrict mot;
   const std::uint8_t* __restrict mat;
   const law::HertzCoefficients* __restrict coef;
   const double* __restrict mu;
@@ -42,7 +43,16 @@ struct PassData {
   detail::Periodic box;
   std::int64_t n;      // particles
   std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
+  // The windowed copy only (Config::integrate_at_front_above). front: each
+  // slot takes the step's kick and drift as it enters the window; measure:
+  // the next step's largest squared speed is taken as each load is written
+  // out. Both need the vector build.
+  const std::uint8_t* __restrict group;
+  double dt;
+  std::int64_t span;
+  bool front, measure;
 };
+
 
 // Slot s's load while it is summed, from a block whose first row is at or
 // past `done` (the slots below are written out).
@@ -54,13 +64,23 @@ struct PassData {
 // and readies their ring entries for the slots one window on. Streaming
 // stores: the loads are next read by the integration, after the whole pass,
 // so bringing their lines in to write them would only cost a read. Returns upto.
-[[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto) {
+[[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto,
+                                                          NextSpeeds& speeds) {
   for (; done < upto; ++done) {
     Load& r = d.ring[done & d.ring_mask];
     const Inverse& w = d.inverse[done];
 #if RDEM_RECORD_SIMD
-    _mm256_stream_pd(&d.loads[done].fx, _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000));
+    const __m256d f = _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000);
+    _mm256_stream_pd(&d.loads[done].fx, f);
     _mm256_stream_pd(&d.loads[done].tx, _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000));
+    if (d.measure && d.group[done] != detail::kTop) {
+      const __m256d v = simd::twice_kicked_velocity(d.mot[done], f, 0.5 * d.dt);
+      alignas(32) double vv[4];
+      _mm256_store_pd(vv, v);
+      const double v2 = std::fma(vv[2], vv[2], std::fma(vv[1], vv[1], vv[0] * vv[0]));
+      speeds.sum += v2;
+      speeds.worst = speeds.worst > v2 ? speeds.worst : v2;
+    }
 #else
     d.loads[done] = r;
     d.loads[done].inv_mass = w.mass;
@@ -71,6 +91,52 @@ struct PassData {
   }
   return upto;
 }
+
+#if RDEM_RECORD_SIMD
+// Kick and drift of the slots [from, to), as the integration takes them
+// (simd::integrate_fours, the pending half kick included). Returns to.
+[[gnu::always_inline]] inline std::int64_t integrate_front(const PassData& d, std::int64_t from, std::int64_t to) {
+  for (; from < to; ++from) simd::integrate_record(d.pos[from], d.mot[from], d.loads[from], d.dt);
+  return from;
+}
+#endif
+
+// Where the windowed pass stands in slot order: the slots below `done` have
+// their loads written out (the first rows of the list may have no pairs,
+// and the last slots no row), and, when the pass integrates at its front,
+// those below `front` have taken this step's kick and drift, and the far
+// ones all of them first, since the first rows' wrapped pairs reach them.
+// A slot is integrated before any pair reads it and before its old load is
+// written over.
+struct WindowCursor {
+  std::int64_t done = 0, front = 0;
+  // Before the first block, whose first row is `first_row`.
+  [[gnu::always_inline]] void start(const PassData& d, std::int64_t first_row, NextSpeeds& next) {
+#if RDEM_RECORD_SIMD
+    if (d.front && d.far_from < d.n) integrate_front(d, d.far_from, d.n);
+#endif
+    reach(d, first_row);
+    rows_done(d, first_row, next);
+  }
+  // Before a block whose first row is `row`: every slot it can touch.
+  [[gnu::always_inline]] void reach(const PassData& d, std::int64_t row) { integrate_to(d, row + d.span); }
+  // Every row below `upto` is done.
+  [[gnu::always_inline]] void rows_done(const PassData& d, std::int64_t upto, NextSpeeds& next) {
+    integrate_to(d, upto);
+    done = write_out_loads(d, done, upto, next);
+  }
+
+ private:
+  [[gnu::always_inline]] void integrate_to(const PassData& d, std::int64_t to) {
+#if RDEM_RECORD_SIMD
+    to = std::min(to, d.far_from);
+    if (d.front && front < to) front = integrate_front(d, front, to);
+#else
+    (void)d;
+    (void)to;
+#endif
+  }
+};
 
 // Every pair's second particle lies at most d.reach slots past its row
 // (forward_reach), so asking, in slot order, for the records of every
@@ -90,6 +156,9 @@ template <bool Windowed>
     __builtin_prefetch(&d.pos[from], 0, kLocality);
     __builtin_prefetch(&d.mot[from], 0, kLocality);
     if constexpr (!Windowed) __builtin_prefetch(&d.loads[from], 1, 2);  // the window's are not read
+    if constexpr (Windowed) {
+      if (d.front) __builtin_prefetch(&d.loads[from], 0, kLocality);  // the last loads, for the kick
+    }
   }
   return from;
 }

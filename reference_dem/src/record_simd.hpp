@@ -151,6 +151,34 @@ inline void subtract_force(Load& l, __m256d f, __m256d t) {
 // body force goes into the y lane as the scalar loop adds it; the x and z
 // lanes add +0.0, which changes nothing, since a sum of contact forces
 // begun at +0.0 is never -0.0.
+// The velocity after the pending half kick and the next one, as
+// integrate_fours takes them; f: the load's force with 1/m in its fourth lane.
+[[gnu::always_inline]] inline __m256d twice_kicked_velocity(const Motion& m, __m256d f, double dtf) {
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d spin = load_spin(m);
+  const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);
+  const __m256d a = _mm256_set1_pd(dtf * f[3]);
+  const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000);
+  return _mm256_fmadd_pd(a, f3, _mm256_fmadd_pd(a, f3, load_velocity(m)));
+}
+
+// One record's pending and next half kick and drift, as integrate_fours.
+[[gnu::always_inline]] inline void integrate_record(PosRad& p, Motion& m, const Load& l, double dt) {
+  const double dtf = 0.5 * dt;
+  const __m256d drift = _mm256_setr_pd(dt, dt, dt, 0.0);
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d vel = load_velocity(m), spin = load_spin(m);
+  const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);
+  const __m256d f = load_force(l), t = load_torque(l);
+  const __m256d a = _mm256_set1_pd(dtf * l.inv_mass), b = _mm256_set1_pd(dtf * l.inv_inertia);
+  const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000), t3 = _mm256_blend_pd(t, zero, 0b1000);
+  vel = _mm256_fmadd_pd(a, f3, _mm256_fmadd_pd(a, f3, vel));
+  spin = _mm256_fmadd_pd(b, t3, _mm256_fmadd_pd(b, t3, spin));
+  store(p, _mm256_fmadd_pd(drift, vel, load(p)));
+  store_velocity(m, vel);
+  store_spin(m, spin);
+}
+
 inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load* __restrict loads,
                             std::int64_t& i, std::int64_t end, double dt, bool pending, bool clear,
                             double& worst, double& sum) {

@@ -7,6 +7,14 @@
 
 #include "rdem/simulation.hpp"
 
+namespace rdem::force {
+// The next step's largest squared speed and their sum (NaN-sticky), as the
+// windowed force pass measures them while it writes the loads out.
+struct NextSpeeds {
+  double worst = 0.0, sum = 0.0;
+};
+}  // namespace rdem::force
+
 namespace rdem::detail {
 
 constexpr std::uint8_t kFree = static_cast<std::uint8_t>(Group::free);
@@ -54,6 +62,8 @@ struct PassShare {
   Load* ring = nullptr;  // the window the loads are summed in, if any (LoadWindow)
   std::int64_t written = 0;  // contacts, so springs, written
   int bad = 0;               // the blow-up flag
+  bool front = false;        // the windowed pass integrates at its front
+  force::NextSpeeds next{};  // the windowed pass's measure of the next step
 };
 
 // Room for n elements whose old contents are no longer needed:

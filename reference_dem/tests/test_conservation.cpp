@@ -228,50 +228,77 @@ TEST(Conservation, PrefetchingChangesNoBit) {
   }
 }
 
-void windowed_loads_change_no_bit(ContactLaw law);
+void windowed_loads_change_no_bit(ContactLaw law, bool top);
 
 // Summing the loads in a window and writing each out once (LoadWindow,
 // with the prefetch) changes no bit either: every contact still adds onto
 // its particles in list order, from zero, the far particles of the pairs
-// wrapped across the slowest axis included. The dense block tiled eight
-// times along x, under gravity, is long enough in x for a window and for
-// wrapped pairs (a block alone has too few slices).
+// wrapped across the slowest axis included. Nor does the kick and drift
+// taken at the window's front (Config::integrate_at_front_above), on steps
+// between rebuilds and recorded ones, with a free, sheared top wall. The
+// dense block tiled eight times along x, under gravity, is long enough in
+// x for a window and for wrapped pairs (a block alone has too few slices).
 TEST(Conservation, WindowedLoadsChangeNoBit) {
-  for (const ContactLaw law : {ContactLaw::liggghts, ContactLaw::yade}) {
-    SCOPED_TRACE(law == ContactLaw::yade ? "YADE's law" : "the common law");
-    windowed_loads_change_no_bit(law);
-  }
+  for (const ContactLaw law : {ContactLaw::liggghts, ContactLaw::yade})
+    for (const bool top : {false, true}) {
+      SCOPED_TRACE(law == ContactLaw::yade ? "YADE's law" : "the common law");
+      SCOPED_TRACE(top ? "a free top wall" : "frozen walls");
+      windowed_loads_change_no_bit(law, top);
+    }
 }
 
-// The body of the test above, for one law.
-void windowed_loads_change_no_bit(ContactLaw law) {
-  auto run = [law](bool windowed, bool wide, std::int64_t* slots) {
+// The body of the test above, for one law and one kind of upper wall.
+void windowed_loads_change_no_bit(ContactLaw law, bool top) {
+  struct Run {
+    std::int64_t slots = 0;
+    long long at_front = 0;
+  };
+  auto run = [law, top](bool windowed, bool front, bool wide, Run* seen) {
     Config c = periodic_config(0.7, 0.5, law);
     const int tiles = 8;
     c.lx = tiles * kLx;
     c.gravity = Gravity{9.81, 9.81};
     c.prefetch_above = windowed ? 0 : static_cast<std::size_t>(-1);
+    c.integrate_at_front_above = front ? 0 : static_cast<std::size_t>(-1);
     c.wide_vectors = wide;
+    if (top) {
+      c.top_mode = TopWallMode::free_y;
+      c.top_vx = 0.5;
+      c.top_load = 0.05;  // N: about the weight of the eight blocks
+    }
     std::vector<ParticleInit> all;
     for (int t = 0; t < tiles; ++t)
       for (ParticleInit p : dense_block(true, 11 + static_cast<std::uint64_t>(t))) {
         p.x[0] += t * kLx;
+        if (top && p.group == Group::frozen && p.x[1] > 0.5 * kLx) p.group = Group::top_wall;
         all.push_back(p);
       }
     Simulation sim(c, all);
     sim.setup();
     for (int k = 0; k < 1500; ++k) sim.step(k % 100 == 0);
-    *slots = sim.load_window_slots();
-    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds());
+    *seen = {sim.load_window_slots(), sim.steps_at_front()};
+    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds(),
+                           sim.top_wall_position(), sim.top_wall_velocity_y());
   };
-  std::int64_t slots = 0;
-  const auto reference = run(false, false, &slots);
-  EXPECT_EQ(slots, 0);
+  Run seen;
+  const auto reference = run(false, true, false, &seen);
+  EXPECT_EQ(seen.slots, 0);
+  EXPECT_EQ(seen.at_front, 0) << "no window, no front";
   EXPECT_GT(std::get<3>(reference), 2);  // the history crossed rebuilds
-  EXPECT_EQ(run(true, false, &slots), reference);
-  EXPECT_GT(slots, 0) << "the tiled block should be summed in a window";
+  EXPECT_EQ(run(true, false, false, &seen), reference);
+  EXPECT_GT(seen.slots, 0) << "the tiled block should be summed in a window";
+  EXPECT_EQ(seen.at_front, 0);
+  EXPECT_EQ(run(true, true, false, &seen), reference);
+  if (std::string(Simulation::vector_isa()) == "scalar") {
+    EXPECT_EQ(seen.at_front, 0) << "the front integration needs the vector build";
+  } else {
+    // Never on a recorded step, nor on the one after (its pass measured
+    // nothing): 15 of each.
+    EXPECT_GT(seen.at_front, 1000) << "most steps should integrate at the front";
+    EXPECT_LE(seen.at_front, 1500 - 30);
+  }
   if (Simulation::wide_vectors_available()) {
-    EXPECT_EQ(run(true, true, &slots), reference);
+    EXPECT_EQ(run(true, true, true, &seen), reference);
   }
 }
 

@@ -178,6 +178,7 @@ std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid);
 struct LoadWindow {
   std::int64_t slots = 0;
   std::int64_t far_from = 0;
+  std::int64_t span = 0;  // every near pair within this many slots from its block's first row on
 };
 LoadWindow load_window(const NeighborList& list, std::int64_t n, std::int64_t block);
 

@@ -4,7 +4,7 @@
 // kernel in vectorised blocks, velocity-Verlet as LIGGGHTS fix nve/sphere,
 // and the shear cell's boundary bodies (frozen bottom wall, rigid top wall).
 // Sources: simulation.cpp (set-up, accessors), integrate.cpp, rebuild.cpp,
-// force_pass.cpp, wall_forces.cpp, relaxation.cpp.
+// force_pass.cpp, force_pass_threaded.cpp, wall_forces.cpp, relaxation.cpp.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -99,6 +99,14 @@ struct Config {
   // records fit the caches, it cost 1.5 % at 1e4. It changes the order of
   // the sums, so a run's last bits.
   std::size_t fold_above = 32768;
+  // From this many particles on, where the last pass summed its loads in a
+  // window and measured the next step's speeds, and those need no rebuild,
+  // the next pass kicks and drifts each slot as it enters its window, and no
+  // pass before it streams the records (docs/design.md §10): 0.91-0.98 of
+  // the step time at 5.1e5-1.05e6 particles, but 1.04-1.08 at 9.4e4-2.6e5,
+  // where the separate pass streams from L3. Timing only: the results are
+  // the same either way (unit tests hold them to it).
+  std::size_t integrate_at_front_above = 400000;
 };
 
 // One contact as written to output (indices are input order).
@@ -196,11 +204,17 @@ class Simulation {
   // The window the force pass sums the loads in since the last rebuild
   // (LoadWindow; 0: none, the loads are added in place). For tests.
   [[nodiscard]] std::int64_t load_window_slots() const { return window_.slots; }
+  // Steps whose force pass integrated at its front (Config::integrate_at_front_above). For tests.
+  [[nodiscard]] long long steps_at_front() const { return steps_at_front_; }
 
  private:
-  // Kick (contact and body forces) and drift; returns the largest squared
-  // speed (NaN-sticky through `sum`).
-  double initial_integrate(double& sum);
+  // The top wall's half kick (its largest squared speed; the squares added
+  // to `sum`), then the particles' kick (contact and body forces) and drift,
+  // which returns the largest squared speed (NaN-sticky through `sum`), and
+  // the bookkeeping after a drift, either way.
+  double kick_top_wall(double& sum);
+  double integrate_particles(double& sum);
+  void finish_drift();
   void final_integrate();
   void accumulate_wall_forces();  // adds this step's wall forces to wall_sum_
   // The second half kick of a step is left pending and done in the same
@@ -210,7 +224,9 @@ class Simulation {
   void complete_kick();
   // Writes every particle's contact load, whole; `kicked`: the pending half
   // kick, which needs the last loads, is done.
-  void compute_forces(bool update_history, bool record, bool kicked = false);
+  // `at_front`: the windowed pass kicks and drifts each slot as it enters
+  // its window, instead of a pass before it.
+  void compute_forces(bool update_history, bool record, bool kicked = false, bool at_front = false);
   void check_finite(double sum);  // throws BlowUpError naming a non-finite particle
   void permute(const std::vector<std::int32_t>& order);
   [[noreturn]] void report_blow_up();
@@ -219,6 +235,9 @@ class Simulation {
   // Whether the next force pass adds onto cleared loads in place (one
   // thread, no window); the integration then clears them as it streams them.
   [[nodiscard]] bool adds_loads_in_place() const { return cfg_.threads == 1 && window_.slots == 0; }
+  // Whether the windowed pass measures the next step's speeds, so that the
+  // next one may integrate at its front (Config::integrate_at_front_above).
+  [[nodiscard]] bool front_pays() const { return pos_.size() >= cfg_.integrate_at_front_above; }
   static std::int64_t force_block_pairs();  // the pass's block of entries
   // The force pass over the entries [begin, end) (force_pass.cpp).
   template <bool Yade, bool Record, bool UpdateHistory>
@@ -255,6 +274,11 @@ class Simulation {
   LoadWindow window_;
   std::vector<Load> load_ring_, far_loads_;
   bool loads_cleared_ = false;  // by the integration, for the next pass
+  // What the last windowed pass measured of the next step's first half kick
+  // (force::NextSpeeds), while nothing since has changed the motion.
+  bool next_speeds_ready_ = false;
+  double next_worst_ = 0.0, next_sum_ = 0.0;
+  long long steps_at_front_ = 0;
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

@@ -47,42 +47,29 @@ void Simulation::setup() {
 
 void Simulation::step(bool record_contacts) {
   if (list_.offset.size() != pos_.size() + 1) setup();
-  double sum = 0.0;
-  const bool at_front = next_speeds_ready_ && kick_pending_ && !record_contacts && front_pays();
+  const bool measured = next_speeds_ready_ && kick_pending_ && !record_contacts && front_pays();
   next_speeds_ready_ = false;
+  double top_sum = 0.0;
+  const double top_worst = kick_top_wall(top_sum);
+  // Where the last windowed pass measured this step's speeds, and they need
+  // no rebuild, the force pass kicks and drifts each slot as it enters its
+  // window, and no pass before it streams the records.
+  const double front_bound = measured ? drift_bound_ + cfg_.dt * std::sqrt(std::max(top_worst, next_worst_)) : 0.0;
+  const bool at_front = measured && std::isfinite(top_sum + next_sum_) && !(front_bound > 0.5 * cfg_.skin);
   if (at_front) {
-    // The last windowed pass measured this step's speeds: where they need no
-    // rebuild, the force pass kicks and drifts each slot as it enters its
-    // window, and no separate pass streams the records.
-    double worst = kick_top_wall(sum);
-    worst = std::max(worst, next_worst_);
-    sum += next_sum_;
-    const double bound = drift_bound_ + cfg_.dt * std::sqrt(worst);
-    if (std::isfinite(sum) && !(bound > 0.5 * cfg_.skin)) {
-      drift_bound_ = bound;
-      finish_drift();
-      compute_forces(true, false, true, true);
-      ++steps_at_front_;
-      final_integrate();
-      if (wall_averaging_) accumulate_wall_forces();
-      time_ += cfg_.dt;
-      ++step_;
-      return;
-    }
-    sum = 0.0;
-    drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
+    drift_bound_ = front_bound;
+    finish_drift();
+    ++steps_at_front_;
   } else {
-    kick_top_wall(sum);
-    sum = 0.0;
+    double sum = 0.0;  // the particles' loop counts the top wall's again
     drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
+    check_finite(sum);
+    // Each particle has moved at most drift_bound_ since the last rebuild,
+    // as LIGGGHTS's skin/2 test requires, without keeping the old positions.
+    // A rebuild permutes the (already reset) loads with everything else.
+    if (drift_bound_ > 0.5 * cfg_.skin) rebuild();
   }
-  check_finite(sum);
-  // Each particle has moved at most drift_bound_ since the last rebuild, as
-  // LIGGGHTS's skin/2 test requires, without keeping the old positions.
-  const bool rebuilt = drift_bound_ > 0.5 * cfg_.skin;
-  if (rebuilt) rebuild();
-  // A rebuild permutes the (already reset) loads along with everything else.
-  compute_forces(true, record_contacts, true);
+  compute_forces(true, record_contacts, true, at_front);
   final_integrate();
   if (wall_averaging_) accumulate_wall_forces();
   time_ += cfg_.dt;

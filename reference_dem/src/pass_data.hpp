@@ -65,7 +65,7 @@ struct PassData {
 // stores: the loads are next read by the integration, after the whole pass,
 // so bringing their lines in to write them would only cost a read. Returns upto.
 [[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto,
-                                                          NextSpeeds& speeds) {
+                                                          [[maybe_unused]] NextSpeeds& speeds) {
   for (; done < upto; ++done) {
     Load& r = d.ring[done & d.ring_mask];
     const Inverse& w = d.inverse[done];

@@ -199,7 +199,9 @@ bool detail::max_isa_allows_avx512() {
 }
 
 const char* Simulation::vector_isa() {
-  if (wide_vectors_available()) return "avx512";
+  // Read in every build, so that a value it does not know is refused even
+  // where there is no AVX-512 copy to cap.
+  if (detail::max_isa_allows_avx512() && wide_vectors_available()) return "avx512";
   return RDEM_RECORD_SIMD ? "avx2" : "scalar";
 }
 

@@ -71,10 +71,11 @@ struct PassData {
     const Inverse& w = d.inverse[done];
 #if RDEM_RECORD_SIMD
     const __m256d f = _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000);
+    const __m256d t = _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000);
     _mm256_stream_pd(&d.loads[done].fx, f);
-    _mm256_stream_pd(&d.loads[done].tx, _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000));
+    _mm256_stream_pd(&d.loads[done].tx, t);
     if (d.measure && d.group[done] != detail::kTop) {
-      const __m256d v = simd::twice_kicked_velocity(d.mot[done], f, 0.5 * d.dt);
+      const __m256d v = simd::kicked(d.mot[done], f, t, 0.5 * d.dt, true).vel;
       alignas(32) double vv[4];
       _mm256_store_pd(vv, v);
       const double v2 = std::fma(vv[2], vv[2], std::fma(vv[1], vv[1], vv[0] * vv[0]));
@@ -94,9 +95,9 @@ struct PassData {
 
 #if RDEM_RECORD_SIMD
 // Kick and drift of the slots [from, to), as the integration takes them
-// (simd::integrate_fours, the pending half kick included). Returns to.
+// (simd::kick_and_drift, the pending half kick included). Returns to.
 [[gnu::always_inline]] inline std::int64_t integrate_front(const PassData& d, std::int64_t from, std::int64_t to) {
-  for (; from < to; ++from) simd::integrate_record(d.pos[from], d.mot[from], d.loads[from], d.dt);
+  for (; from < to; ++from) simd::kick_and_drift(d.pos[from], d.mot[from], d.loads[from], d.dt, true);
   return from;
 }
 #endif

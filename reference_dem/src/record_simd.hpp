@@ -151,65 +151,50 @@ inline void subtract_force(Load& l, __m256d f, __m256d t) {
 // body force goes into the y lane as the scalar loop adds it; the x and z
 // lanes add +0.0, which changes nothing, since a sum of contact forces
 // begun at +0.0 is never -0.0.
-// The velocity after the pending half kick and the next one, as
-// integrate_fours takes them; f: the load's force with 1/m in its fourth lane.
-[[gnu::always_inline]] inline __m256d twice_kicked_velocity(const Motion& m, __m256d f, double dtf) {
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d spin = load_spin(m);
-  const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);
-  const __m256d a = _mm256_set1_pd(dtf * f[3]);
-  const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000);
-  return _mm256_fmadd_pd(a, f3, _mm256_fmadd_pd(a, f3, load_velocity(m)));
-}
-
-// One record's pending and next half kick and drift, as integrate_fours.
-[[gnu::always_inline]] inline void integrate_record(PosRad& p, Motion& m, const Load& l, double dt) {
-  const double dtf = 0.5 * dt;
-  const __m256d drift = _mm256_setr_pd(dt, dt, dt, 0.0);
+// A record's velocity and spin after the pending half kick (where there is
+// one) and the step's own, under the load's force f and torque t, whose
+// fourth lanes hold 1/m and 1/I. The integration, the force pass's front and
+// its measure of the next step all take them here, so that they agree to
+// the bit.
+struct Kicked {
+  __m256d vel, spin;
+};
+[[gnu::always_inline]] inline Kicked kicked(const Motion& m, __m256d f, __m256d t, double dtf, bool pending) {
   const __m256d zero = _mm256_setzero_pd();
   __m256d vel = load_velocity(m), spin = load_spin(m);
-  const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);
-  const __m256d f = load_force(l), t = load_torque(l);
-  const __m256d a = _mm256_set1_pd(dtf * l.inv_mass), b = _mm256_set1_pd(dtf * l.inv_inertia);
+  const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);  // {0, body_fy, 0, 0}
+  const __m256d a = _mm256_set1_pd(dtf * f[3]), b = _mm256_set1_pd(dtf * t[3]);
   const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000), t3 = _mm256_blend_pd(t, zero, 0b1000);
-  vel = _mm256_fmadd_pd(a, f3, _mm256_fmadd_pd(a, f3, vel));
-  spin = _mm256_fmadd_pd(b, t3, _mm256_fmadd_pd(b, t3, spin));
-  store(p, _mm256_fmadd_pd(drift, vel, load(p)));
-  store_velocity(m, vel);
-  store_spin(m, spin);
+  if (pending) {
+    vel = _mm256_fmadd_pd(a, f3, vel);
+    spin = _mm256_fmadd_pd(b, t3, spin);
+  }
+  return {_mm256_fmadd_pd(a, f3, vel), _mm256_fmadd_pd(b, t3, spin)};
+}
+
+// Both kicks and the drift of one record; returns the new velocity.
+[[gnu::always_inline]] inline __m256d kick_and_drift(PosRad& p, Motion& m, const Load& l, double dt, bool pending) {
+  const Kicked k = kicked(m, load_force(l), load_torque(l), 0.5 * dt, pending);
+  store(p, _mm256_fmadd_pd(_mm256_setr_pd(dt, dt, dt, 0.0), k.vel, load(p)));
+  store_velocity(m, k.vel);
+  store_spin(m, k.spin);
+  return k.vel;
 }
 
 inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load* __restrict loads,
                             std::int64_t& i, std::int64_t end, double dt, bool pending, bool clear,
                             double& worst, double& sum) {
-  const double dtf = 0.5 * dt;
-  const __m256d drift = _mm256_setr_pd(dt, dt, dt, 0.0);
   const __m256d zero = _mm256_setzero_pd();
   __m256d worst4 = _mm256_setzero_pd(), sum4 = _mm256_setzero_pd();
   for (; i + 4 <= end; i += 4) {
     __m256d v[4];
     for (int q = 0; q < 4; ++q) {
-      Motion& m = mot[i + q];
       Load& l = loads[i + q];
-      __m256d vel = load_velocity(m), spin = load_spin(m);
-      const __m256d body = _mm256_blend_pd(zero, _mm256_permute4x64_pd(spin, 0xFF), 0b0010);  // {0, body_fy, 0, 0}
-      const __m256d f = load_force(l), t = load_torque(l);  // fourth lanes: 1/m, 1/I
-      const __m256d a = _mm256_set1_pd(dtf * l.inv_mass), b = _mm256_set1_pd(dtf * l.inv_inertia);
-      const __m256d f3 = _mm256_blend_pd(_mm256_add_pd(f, body), zero, 0b1000), t3 = _mm256_blend_pd(t, zero, 0b1000);
-      if (pending) {
-        vel = _mm256_fmadd_pd(a, f3, vel);
-        spin = _mm256_fmadd_pd(b, t3, spin);
-      }
-      vel = _mm256_fmadd_pd(a, f3, vel);
-      spin = _mm256_fmadd_pd(b, t3, spin);
-      store(pos[i + q], _mm256_fmadd_pd(drift, vel, load(pos[i + q])));
-      store_velocity(m, vel);
-      store_spin(m, spin);
+      v[q] = kick_and_drift(pos[i + q], mot[i + q], l, dt, pending);
       if (clear) {  // clear_contacts(), for a force pass that adds in place
-        _mm256_store_pd(&l.fx, _mm256_blend_pd(zero, f, 0b1000));
-        _mm256_store_pd(&l.tx, _mm256_blend_pd(zero, t, 0b1000));
+        _mm256_store_pd(&l.fx, _mm256_blend_pd(zero, load_force(l), 0b1000));
+        _mm256_store_pd(&l.tx, _mm256_blend_pd(zero, load_torque(l), 0b1000));
       }
-      v[q] = vel;
     }
     transpose(v);
     const __m256d v2 = squared_norm(v[0], v[1], v[2]);

@@ -272,8 +272,8 @@ TEST(NeighbourList, SpringsAreKeptPerContactInEntryOrder) {
 }
 
 // The force pass sums each block's loads in a window of LoadWindow::slots
-// from the block's first row (design §10): every pair of a block lies in it
-// but those wrapped across the slowest axis, whose far particles wait apart,
+// from the block's first row (design §10): every pair of a block lies within
+// its span of it but those wrapped across the slowest axis, whose far particles wait apart,
 // at or past far_from, and whose rows all end a window before it. Without
 // the cell order, no window pays.
 TEST(NeighbourList, LoadWindowHoldsEveryBlocksPairs) {
@@ -288,12 +288,16 @@ TEST(NeighbourList, LoadWindowHoldsEveryBlocksPairs) {
     ASSERT_GT(w.slots, 0) << "block " << block;
     EXPECT_EQ(std::popcount(static_cast<std::uint64_t>(w.slots)), 1);
     EXPECT_LE(4 * w.slots, n);
+    // The window is the power of two from its span on (the front
+    // integration reaches a span ahead of each block's first row).
+    EXPECT_GT(2 * w.span, w.slots);
+    EXPECT_LE(w.span, w.slots);
     std::size_t far = 0;
     for (std::size_t k0 = 0; k0 < list.entries.size(); k0 += static_cast<std::size_t>(block)) {
       const std::int64_t base = list.entries[k0].i;
       for (std::size_t k = k0; k < std::min(list.entries.size(), k0 + static_cast<std::size_t>(block)); ++k) {
         const NeighborEntry& e = list.entries[k];
-        if (e.j - base < w.slots) continue;
+        if (e.j - base < w.span) continue;
         ++far;
         ASSERT_GE(e.j, w.far_from) << "entry " << k << " is neither in the window nor far";
         ASSERT_LE(e.i + w.slots, w.far_from) << "a far pair's row ends inside the window";

@@ -89,7 +89,7 @@ double Simulation::kick_top_wall(double& sum) {
     m.vx = cfg_.top_vx;
     m.vy = top_vy_;
     m.vz = 0.0;
-    const double v2 = std::fma(m.vz, m.vz, std::fma(m.vy, m.vy, m.vx * m.vx));
+    const double v2 = detail::squared_speed(m.vx, m.vy, m.vz);
     sum += v2;
     worst = worst > v2 ? worst : v2;
   }
@@ -130,9 +130,7 @@ double Simulation::integrate_particles(double& sum_out) {
       p.y += dt * m.vy;
       p.z += dt * m.vz;
       if (clear) clear_contacts(l);
-      // As squared_norm in integrate_fours, and as the force pass measures
-      // the next step's speeds (write_out_loads).
-      const double v2 = std::fma(m.vz, m.vz, std::fma(m.vy, m.vy, m.vx * m.vx));
+      const double v2 = detail::squared_speed(m.vx, m.vy, m.vz);
       sum += v2;  // NaN-sticky, unlike max
       worst = worst > v2 ? worst : v2;
     }

@@ -4,7 +4,6 @@
 // ahead of the rows, and the window the loads are summed in and written out
 // from (LoadWindow, docs/design.md §10).
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 
 #include "rdem/contact_law.hpp"
@@ -53,7 +52,6 @@ struct PassData {
   bool front, measure;
 };
 
-
 // Slot s's load while it is summed, from a block whose first row is at or
 // past `done` (the slots below are written out).
 [[gnu::always_inline]] inline Load& load_of(const PassData& d, std::int64_t s, std::int64_t done) {
@@ -78,7 +76,7 @@ struct PassData {
       const __m256d v = simd::kicked(d.mot[done], f, t, 0.5 * d.dt, true).vel;
       alignas(32) double vv[4];
       _mm256_store_pd(vv, v);
-      const double v2 = std::fma(vv[2], vv[2], std::fma(vv[1], vv[1], vv[0] * vv[0]));
+      const double v2 = detail::squared_speed(vv[0], vv[1], vv[2]);
       speeds.sum += v2;
       speeds.worst = speeds.worst > v2 ? speeds.worst : v2;
     }

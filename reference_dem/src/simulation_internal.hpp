@@ -2,6 +2,7 @@
 // Pieces shared by the Simulation's source files; not part of the API.
 #include <omp.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,11 @@ struct NextSpeeds {
 }  // namespace rdem::force
 
 namespace rdem::detail {
+
+// |v|^2 with simd::squared_norm's operations, so that the integration's
+// vector loop and scalar tail, the top wall and the force pass's measure of
+// the next step agree to the bit on the speed that bounds the drift.
+inline double squared_speed(double vx, double vy, double vz) { return std::fma(vz, vz, std::fma(vy, vy, vx * vx)); }
 
 constexpr std::uint8_t kFree = static_cast<std::uint8_t>(Group::free);
 constexpr std::uint8_t kFrozen = static_cast<std::uint8_t>(Group::frozen);

@@ -110,10 +110,14 @@ void report(benchmark::State& st, const rdem::Simulation& sim) {
   st.counters["contacts/particle"] = static_cast<double>(sim.contact_count()) / static_cast<double>(sim.size());
 }
 
+// Steps in runs of kRun, as the shear protocol takes them (Simulation::run):
+// each pass but a run's last may take the next step's kick and drift.
+constexpr benchmark::IterationCount kRun = 16;
+
 void BM_FullStep(benchmark::State& st) {
   rdem::Simulation sim = sheared(static_cast<int>(st.range(0)));
   const long long r0 = sim.rebuilds();
-  for (auto _ : st) sim.step();
+  while (st.KeepRunningBatch(kRun)) sim.run(kRun);
   report(st, sim);
   st.counters["steps/rebuild"] =
       static_cast<double>(st.iterations()) / static_cast<double>(std::max(1LL, sim.rebuilds() - r0));
@@ -130,7 +134,7 @@ void BM_ContactKernel(benchmark::State& st) {
 // last normals moved in and out, so the ratio to the two above is its cost.
 void BM_FullStepYadeLaw(benchmark::State& st) {
   rdem::Simulation sim = sheared(static_cast<int>(st.range(0)), rdem::ContactLaw::yade);
-  for (auto _ : st) sim.step();
+  while (st.KeepRunningBatch(kRun)) sim.run(kRun);
   report(st, sim);
 }
 

@@ -37,6 +37,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_neighbor_list.cpp
       tests/test_history.cpp
       tests/test_conservation.cpp
+      tests/test_windowed_pass.cpp
       tests/test_shear_build.cpp
       tests/test_relaxation.cpp
     LIBS reference_dem::reference_dem)

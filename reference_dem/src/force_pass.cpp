@@ -79,7 +79,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
                                                        std::int64_t end, std::int64_t first,
                                                        const std::int32_t* input_of_slot,
                                                        std::vector<ContactRecord>* records, int* bad,
-                                                       force::NextSpeeds* next) {
+                                                       force::Ahead* next) {
   ContactBlock b;
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   std::int64_t out = 0;
@@ -95,7 +95,6 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     // (in process, 3 runs of 8 alternating rounds); four, the same.
     if (d.reach >= 0)
       ahead = force::prefetch_ahead<Windowed>(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
-    if constexpr (Windowed) window.reach(d, d.ent[k0].i);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -111,6 +110,12 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
       }
       force::scatter<Windowed>(d, k0, m, out, window.done, b);
       if constexpr (Yade) force::scatter_normals<UpdateHistory>(d, m, out, b, prev);
+      if constexpr (Windowed) {
+        if (*bad && window.ahead) {
+          window.ahead = false;
+          next->stopped_at = k0;
+        }
+      }
     }
     for (int w = 0; w < words; ++w) touching[(k0 >> 6) + w] = b.now[w];
     if constexpr (Windowed) window.rows_done(d, k0 + nb < end ? d.ent[k0 + nb].i : d.n, *next);
@@ -143,7 +148,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 __attribute__((target("arch=x86-64-v4,prefer-vector-width=512"))) std::int64_t pass_blocks_wide(
     const PassData& d, std::uint64_t* touching, const LawConstants& lc, std::int64_t begin,
     std::int64_t end, std::int64_t first, const std::int32_t* input_of_slot,
-    std::vector<ContactRecord>* records, int* bad, force::NextSpeeds* next) {
+    std::vector<ContactRecord>* records, int* bad, force::Ahead* next) {
   return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
                                                             bad, next);
 }
@@ -163,7 +168,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
 std::int64_t pass_blocks_narrow(const PassData& d, std::uint64_t* touching, const LawConstants& lc,
                                 std::int64_t begin, std::int64_t end, std::int64_t first,
                                 const std::int32_t* input_of_slot, std::vector<ContactRecord>* records,
-                                int* bad, force::NextSpeeds* next) {
+                                int* bad, force::Ahead* next) {
   return pass_blocks<Yade, Record, UpdateHistory, Windowed>(d, touching, lc, begin, end, first, input_of_slot, records,
                                                             bad, next);
 }
@@ -239,9 +244,7 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    prefetch_reach_,
                    group_.data(),
                    cfg_.dt,
-                   window_.span,
-                   windowed && out.front,
-                   windowed && front_pays()};
+                   windowed && out.ahead};
   // The window is a copy of the pass of its own (a steady step's alone), so
   // that the pass adding in place pays nothing for it: indexing through the
   // window cost 3 % of a step at 1e4 particles.
@@ -292,7 +295,7 @@ void Simulation::pairs_of_law(std::int64_t begin, std::int64_t end, bool update_
   }
 }
 
-void Simulation::compute_forces(bool update_history, bool record, bool kicked, bool at_front) {
+void Simulation::compute_forces(bool update_history, bool record, bool kicked, bool ahead) {
   if (!kicked) complete_kick();  // it needs the loads about to be written
   if (record) contacts_.clear();
   const bool normals = cfg_.law == ContactLaw::yade;
@@ -307,7 +310,7 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked, b
       std::fill(load_ring_.begin(), load_ring_.end(), Load{});
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});
       out.ring = load_ring_.data();
-      out.front = at_front;
+      out.ahead = ahead && RDEM_RECORD_SIMD && ahead_pays();
     } else if (!loads_cleared_) {  // the integration did not
       for (Load& l : load_) clear_contacts(l);
     }
@@ -316,31 +319,29 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked, b
     _mm_sfence();  // the streamed loads are seen before anything after the pass
 #endif
     bad = out.bad;
-    // Only the windowed copy measures, and only the vector build
-    // integrates at the front; any other pass leaves no measure.
-    next_speeds_ready_ = RDEM_RECORD_SIMD && out.ring != nullptr && front_pays();
-    next_worst_ = out.next.worst;
-    next_sum_ = out.next.sum;
+    integrated_ahead_ = out.ahead;
+    ahead_ = out.next;
   } else {
-    next_speeds_ready_ = false;
+    integrated_ahead_ = false;
     pairs_threaded(update_history, record, &bad);
   }
   loads_cleared_ = false;
   // This pass's springs are the list's now; the last ones are room for the next.
   list_.shear.swap(shear_out_);
   if (normals) list_.normal_prev.swap(normal_out_);
-  if (bad) report_blow_up();
+  if (bad) report_blow_up(integrated_ahead_ ? ahead_.stopped_at : 0);
 #if RDEM_INJECT_SCALING_REGRESSION
   injected_superlinear_cost(pos_.size());
 #endif
 }
 
-void Simulation::report_blow_up() {
+void Simulation::report_blow_up(std::int64_t from) {
   const detail::Periodic box(cfg_);
   double worst = -1.0;
   std::int32_t wa = -1, wb = -1;
   double wov = 0.0;
-  for (const NeighborEntry& e : list_.entries) {
+  for (auto k = static_cast<std::size_t>(from); k < list_.entries.size(); ++k) {
+    const NeighborEntry& e = list_.entries[k];
     const PosRad& a = pos_[static_cast<std::size_t>(e.i)];
     const PosRad& c = pos_[static_cast<std::size_t>(e.j)];
     const detail::Separation sep = detail::separation(a, c, box);

@@ -45,35 +45,50 @@ void Simulation::setup() {
   }
 }
 
-void Simulation::step(bool record_contacts) {
+void Simulation::step(bool record_contacts) { advance(record_contacts, false); }
+
+void Simulation::run(long long n, bool record_last) {
+  for (long long k = 0; k < n; ++k) advance(record_last && k + 1 == n, k + 1 < n);
+}
+
+void Simulation::advance(bool record_contacts, bool next_follows) {
   if (list_.offset.size() != pos_.size() + 1) setup();
-  const bool measured = next_speeds_ready_ && kick_pending_ && !record_contacts && front_pays();
-  next_speeds_ready_ = false;
   double top_sum = 0.0;
   const double top_worst = kick_top_wall(top_sum);
-  // Where the last windowed pass measured this step's speeds, and they need
-  // no rebuild, the force pass kicks and drifts each slot as it enters its
-  // window, and no pass before it streams the records.
-  const double front_bound = measured ? drift_bound_ + cfg_.dt * std::sqrt(std::max(top_worst, next_worst_)) : 0.0;
-  const bool at_front = measured && std::isfinite(top_sum + next_sum_) && !(front_bound > 0.5 * cfg_.skin);
-  if (at_front) {
-    drift_bound_ = front_bound;
-    finish_drift();
-    ++steps_at_front_;
+  if (integrated_ahead_) {
+    finish_step_ahead(top_worst, top_sum);
   } else {
     double sum = 0.0;  // the particles' loop counts the top wall's again
     drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
     check_finite(sum);
-    // Each particle has moved at most drift_bound_ since the last rebuild,
-    // as LIGGGHTS's skin/2 test requires, without keeping the old positions.
-    // A rebuild permutes the (already reset) loads with everything else.
-    if (drift_bound_ > 0.5 * cfg_.skin) rebuild();
   }
-  compute_forces(true, record_contacts, true, at_front);
+  // Each particle has moved at most drift_bound_ since the last rebuild,
+  // as LIGGGHTS's skin/2 test requires, without keeping the old positions.
+  // A rebuild permutes the loads with everything else.
+  if (drift_bound_ > 0.5 * cfg_.skin) rebuild();
+  compute_forces(true, record_contacts, true, next_follows);
   final_integrate();
   if (wall_averaging_) accumulate_wall_forces();
   time_ += cfg_.dt;
   ++step_;
+}
+
+// The last pass took this step's kick and drift for every slot but the top
+// wall's, whose velocity kick_top_wall has just set, and measured their
+// speeds: the rest of integrate_particles, with the same arithmetic.
+void Simulation::finish_step_ahead(double top_worst, double top_sum) {
+  integrated_ahead_ = false;
+  ++steps_ahead_;
+#if RDEM_RECORD_SIMD
+  for (const std::int32_t i : top_slots_) {
+    const auto s = static_cast<std::size_t>(i);
+    simd::kick_and_drift(pos_[s], mot_[s], load_[s], cfg_.dt, true);
+  }
+#endif
+  drift_bound_ += cfg_.dt * std::sqrt(std::max(top_worst, ahead_.worst));
+  check_finite(top_sum + ahead_.sum);
+  finish_drift();
+  loads_cleared_ = false;  // the pass wrote only the walls'
 }
 
 // The top wall's half kick; its particles then move with the body's

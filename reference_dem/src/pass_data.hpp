@@ -16,7 +16,7 @@ namespace rdem::force {
 
 // What stages 1, 2 and 4 read and write.
 struct PassData {
-  PosRad* __restrict pos;  // written only by a pass that integrates at its front
+  PosRad* __restrict pos;  // written only by a pass that integrates ahead
   Motion* __restrict mot;
   const std::uint8_t* __restrict mat;
   const law::HertzCoefficients* __restrict coef;
@@ -42,14 +42,13 @@ struct PassData {
   detail::Periodic box;
   std::int64_t n;      // particles
   std::int64_t reach;  // how far ahead of a row its pairs reach, or -1: no prefetch
-  // The windowed copy only (Config::integrate_at_front_above). front: each
-  // slot takes the step's kick and drift as it enters the window; measure:
-  // the next step's largest squared speed is taken as each load is written
-  // out. Both need the vector build.
+  // The windowed copy only (Config::integrate_ahead_above): each slot
+  // but the top wall's takes the next step's kick and drift as its load is
+  // written out, and the largest squared speed is measured (Simulation::run).
+  // Needs the vector build.
   const std::uint8_t* __restrict group;
   double dt;
-  std::int64_t span;
-  bool front, measure;
+  bool ahead;
 };
 
 // Slot s's load while it is summed, from a block whose first row is at or
@@ -61,21 +60,30 @@ struct PassData {
 // Writes out the loads of the slots [done, upto), whose rows are all done,
 // and readies their ring entries for the slots one window on. Streaming
 // stores: the loads are next read by the integration, after the whole pass,
-// so bringing their lines in to write them would only cost a read. Returns upto.
+// so bringing their lines in to write them would only cost a read.
+// `ahead`: the slots but the top wall's take the next step's kick and drift
+// here instead, while their records are still in cache, and only the walls'
+// loads, which the step's bookkeeping reads, are written. No pair of this
+// pass reads a slot after its row is done: each pair's second particle lies
+// past its row (forward_reach), and the far ones are written out last.
+// Returns upto.
 [[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto,
-                                                          [[maybe_unused]] NextSpeeds& speeds) {
+                                                          [[maybe_unused]] bool ahead,
+                                                          [[maybe_unused]] Ahead& speeds) {
   for (; done < upto; ++done) {
     Load& r = d.ring[done & d.ring_mask];
     const Inverse& w = d.inverse[done];
 #if RDEM_RECORD_SIMD
     const __m256d f = _mm256_blend_pd(_mm256_load_pd(&r.fx), _mm256_set1_pd(w.mass), 0b1000);
     const __m256d t = _mm256_blend_pd(_mm256_load_pd(&r.tx), _mm256_set1_pd(w.inertia), 0b1000);
-    _mm256_stream_pd(&d.loads[done].fx, f);
-    _mm256_stream_pd(&d.loads[done].tx, t);
-    if (d.measure && d.group[done] != detail::kTop) {
-      const __m256d v = simd::kicked(d.mot[done], f, t, 0.5 * d.dt, true).vel;
+    const std::uint8_t g = d.group[done];
+    if (!ahead || g != detail::kFree) {
+      _mm256_stream_pd(&d.loads[done].fx, f);
+      _mm256_stream_pd(&d.loads[done].tx, t);
+    }
+    if (ahead && g != detail::kTop) {  // its velocity waits for the whole wall's load
       alignas(32) double vv[4];
-      _mm256_store_pd(vv, v);
+      _mm256_store_pd(vv, simd::kick_and_drift(d.pos[done], d.mot[done], f, t, d.dt, true));
       const double v2 = detail::squared_speed(vv[0], vv[1], vv[2]);
       speeds.sum += v2;
       speeds.worst = speeds.worst > v2 ? speeds.worst : v2;
@@ -91,49 +99,22 @@ struct PassData {
   return upto;
 }
 
-#if RDEM_RECORD_SIMD
-// Kick and drift of the slots [from, to), as the integration takes them
-// (simd::kick_and_drift, the pending half kick included). Returns to.
-[[gnu::always_inline]] inline std::int64_t integrate_front(const PassData& d, std::int64_t from, std::int64_t to) {
-  for (; from < to; ++from) simd::kick_and_drift(d.pos[from], d.mot[from], d.loads[from], d.dt, true);
-  return from;
-}
-#endif
-
 // Where the windowed pass stands in slot order: the slots below `done` have
-// their loads written out (the first rows of the list may have no pairs,
-// and the last slots no row), and, when the pass integrates at its front,
-// those below `front` have taken this step's kick and drift, and the far
-// ones all of them first, since the first rows' wrapped pairs reach them.
-// A slot is integrated before any pair reads it and before its old load is
-// written over.
+// their loads written out (the first rows of the list may have no pairs, and
+// the last slots no row). `ahead` as for write_out_loads; the pass turns it
+// off for the rest of its slots once a contact has blown up, so that the
+// report finds the positions of the pairs it flags as they were.
 struct WindowCursor {
-  std::int64_t done = 0, front = 0;
+  std::int64_t done = 0;
+  bool ahead = false;
   // Before the first block, whose first row is `first_row`.
-  [[gnu::always_inline]] void start(const PassData& d, std::int64_t first_row, NextSpeeds& next) {
-#if RDEM_RECORD_SIMD
-    if (d.front && d.far_from < d.n) integrate_front(d, d.far_from, d.n);
-#endif
-    reach(d, first_row);
+  [[gnu::always_inline]] void start(const PassData& d, std::int64_t first_row, Ahead& next) {
+    ahead = d.ahead;
     rows_done(d, first_row, next);
   }
-  // Before a block whose first row is `row`: every slot it can touch.
-  [[gnu::always_inline]] void reach(const PassData& d, std::int64_t row) { integrate_to(d, row + d.span); }
   // Every row below `upto` is done.
-  [[gnu::always_inline]] void rows_done(const PassData& d, std::int64_t upto, NextSpeeds& next) {
-    integrate_to(d, upto);
-    done = write_out_loads(d, done, upto, next);
-  }
-
- private:
-  [[gnu::always_inline]] void integrate_to(const PassData& d, std::int64_t to) {
-#if RDEM_RECORD_SIMD
-    to = std::min(to, d.far_from);
-    if (d.front && front < to) front = integrate_front(d, front, to);
-#else
-    (void)d;
-    (void)to;
-#endif
+  [[gnu::always_inline]] void rows_done(const PassData& d, std::int64_t upto, Ahead& next) {
+    done = write_out_loads(d, done, upto, ahead, next);
   }
 };
 
@@ -155,9 +136,6 @@ template <bool Windowed>
     __builtin_prefetch(&d.pos[from], 0, kLocality);
     __builtin_prefetch(&d.mot[from], 0, kLocality);
     if constexpr (!Windowed) __builtin_prefetch(&d.loads[from], 1, 2);  // the window's are not read
-    if constexpr (Windowed) {
-      if (d.front) __builtin_prefetch(&d.loads[from], 0, kLocality);  // the last loads, for the kick
-    }
   }
   return from;
 }

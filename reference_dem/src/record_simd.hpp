@@ -145,17 +145,11 @@ inline void subtract_force(Load& l, __m256d f, __m256d t) {
   _mm256_store_pd(&l.tx, _mm256_add_pd(_mm256_load_pd(&l.tx), t));
 }
 
-// initial_integrate's loop over whole groups of four from i, as the scalar
-// loop: each record is one vector, and the fourth lanes ride along
-// unchanged (the kick and drift add zero there). Advances i past them. The
-// body force goes into the y lane as the scalar loop adds it; the x and z
-// lanes add +0.0, which changes nothing, since a sum of contact forces
-// begun at +0.0 is never -0.0.
 // A record's velocity and spin after the pending half kick (where there is
 // one) and the step's own, under the load's force f and torque t, whose
-// fourth lanes hold 1/m and 1/I. The integration, the force pass's front and
-// its measure of the next step all take them here, so that they agree to
-// the bit.
+// fourth lanes hold 1/m and 1/I. The integration and the force pass that
+// takes the next step's kick and drift both take them here, so that they
+// agree to the bit.
 struct Kicked {
   __m256d vel, spin;
 };
@@ -172,15 +166,26 @@ struct Kicked {
   return {_mm256_fmadd_pd(a, f3, vel), _mm256_fmadd_pd(b, t3, spin)};
 }
 
-// Both kicks and the drift of one record; returns the new velocity.
-[[gnu::always_inline]] inline __m256d kick_and_drift(PosRad& p, Motion& m, const Load& l, double dt, bool pending) {
-  const Kicked k = kicked(m, load_force(l), load_torque(l), 0.5 * dt, pending);
+// Both kicks and the drift of one record under the force f and torque t
+// (fourth lanes 1/m and 1/I); returns the new velocity.
+[[gnu::always_inline]] inline __m256d kick_and_drift(PosRad& p, Motion& m, __m256d f, __m256d t, double dt,
+                                                     bool pending) {
+  const Kicked k = kicked(m, f, t, 0.5 * dt, pending);
   store(p, _mm256_fmadd_pd(_mm256_setr_pd(dt, dt, dt, 0.0), k.vel, load(p)));
   store_velocity(m, k.vel);
   store_spin(m, k.spin);
   return k.vel;
 }
+[[gnu::always_inline]] inline __m256d kick_and_drift(PosRad& p, Motion& m, const Load& l, double dt, bool pending) {
+  return kick_and_drift(p, m, load_force(l), load_torque(l), dt, pending);
+}
 
+// initial_integrate's loop over whole groups of four from i, as the scalar
+// loop: each record is one vector, and the fourth lanes ride along
+// unchanged (the kick and drift add zero there). Advances i past them. The
+// body force goes into the y lane as the scalar loop adds it; the x and z
+// lanes add +0.0, which changes nothing, since a sum of contact forces
+// begun at +0.0 is never -0.0.
 inline void integrate_fours(PosRad* __restrict pos, Motion* __restrict mot, Load* __restrict loads,
                             std::int64_t& i, std::int64_t end, double dt, bool pending, bool clear,
                             double& worst, double& sum) {

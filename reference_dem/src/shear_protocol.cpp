@@ -20,7 +20,7 @@ double seconds_since(Clock::time_point t0) {
 // Runs `n` steps, adding the stepping's wall clock to `loop_seconds`.
 void timed_steps(Simulation& sim, long long n, bool record_last, double& loop_seconds) {
   const auto t0 = Clock::now();
-  for (long long k = 0; k < n; ++k) sim.step(record_last && k + 1 == n);
+  sim.run(n, record_last);
   loop_seconds += seconds_since(t0);
 }
 
@@ -144,9 +144,13 @@ class DampedCompaction {
     constexpr long long every = 4;
     const double factor = std::exp(-gamma * static_cast<double>(every) * sim_.config().dt);
     const auto t_start = Clock::now();
-    for (long long k = 0; k < n; ++k) {
-      sim_.step(false);
-      if (gamma > 0.0 && (k + 1) % every == 0) sim_.damp_motion(factor);
+    if (gamma > 0.0) {
+      for (long long k = 0; k < n; k += every) {
+        sim_.run(std::min(every, n - k));
+        if (k + every <= n) sim_.damp_motion(factor);
+      }
+    } else {
+      sim_.run(n);
     }
     res_.loop_seconds += seconds_since(t_start);
     res_.steps += n;

@@ -8,19 +8,11 @@
 
 #include "rdem/simulation.hpp"
 
-namespace rdem::force {
-// The next step's largest squared speed and their sum (NaN-sticky), as the
-// windowed force pass measures them while it writes the loads out.
-struct NextSpeeds {
-  double worst = 0.0, sum = 0.0;
-};
-}  // namespace rdem::force
-
 namespace rdem::detail {
 
 // |v|^2 with simd::squared_norm's operations, so that the integration's
-// vector loop and scalar tail, the top wall and the force pass's measure of
-// the next step agree to the bit on the speed that bounds the drift.
+// vector loop and scalar tail, the top wall and the force pass that takes
+// the next step's drift agree to the bit on the speed that bounds it.
 inline double squared_speed(double vx, double vy, double vz) { return std::fma(vz, vz, std::fma(vy, vy, vx * vx)); }
 
 constexpr std::uint8_t kFree = static_cast<std::uint8_t>(Group::free);
@@ -68,8 +60,8 @@ struct PassShare {
   Load* ring = nullptr;  // the window the loads are summed in, if any (LoadWindow)
   std::int64_t written = 0;  // contacts, so springs, written
   int bad = 0;               // the blow-up flag
-  bool front = false;        // the windowed pass integrates at its front
-  force::NextSpeeds next{};  // the windowed pass's measure of the next step
+  bool ahead = false;        // the windowed pass takes the next step's kick and drift
+  force::Ahead next{};       // ... and leaves this for it
 };
 
 // Room for n elements whose old contents are no longer needed:

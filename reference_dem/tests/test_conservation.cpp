@@ -4,67 +4,15 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <random>
 #include <string>
 #include <tuple>
 
 #include "rdem/error.hpp"
+#include "dense_block.hpp"
 #include "test_support.hpp"
 
 namespace rdem::test {
 namespace {
-
-constexpr double kLx = 0.06, kLz = 0.06;
-constexpr double kE = 1e9;
-
-// A compressed simple-cubic arrangement with random velocities; optional
-// frozen layers below and above keep it dense.
-std::vector<ParticleInit> dense_block(bool walls, std::uint64_t seed) {
-  std::mt19937_64 gen(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const int n = 6;
-  const double a = kLx / n;  // spacing
-  const double r = 0.51 * a; // 2 % diameter overlap on average
-  std::vector<ParticleInit> out;
-  for (int iy = 0; iy < n; ++iy)
-    for (int iz = 0; iz < n; ++iz)
-      for (int ix = 0; ix < n; ++ix) {
-        ParticleInit p;
-        p.x = {(ix + 0.5) * a + 0.01 * a * u(gen), (iy + 1.5) * a + 0.01 * a * u(gen),
-               (iz + 0.5) * a + 0.01 * a * u(gen)};
-        p.v = {u(gen), u(gen), u(gen)};
-        p.w = {100.0 * u(gen), 100.0 * u(gen), 100.0 * u(gen)};
-        p.radius = r * (1.0 + 0.01 * u(gen));
-        p.density = 2500.0;
-        out.push_back(p);
-      }
-  if (walls)
-    for (const double y : {0.5 * a, (n + 1.5) * a})
-      for (int iz = 0; iz < n; ++iz)
-        for (int ix = 0; ix < n; ++ix) {
-          ParticleInit p;
-          p.x = {(ix + 0.5) * a, y, (iz + 0.5) * a};
-          p.radius = 0.5 * a;
-          p.density = 2500.0;
-          p.group = Group::frozen;
-          out.push_back(p);
-        }
-  return out;
-}
-
-Config periodic_config(double e, double mu, ContactLaw law = ContactLaw::liggghts) {
-  Config c;
-  c.law = law;
-  c.lx = kLx;
-  c.lz = kLz;
-  Material m{kE, 0.3, mu};
-  c.materials = {m};
-  c.restitution = e;
-  const double r = 0.005, mass = sphere_mass(r, 2500.0);
-  c.dt = hertz_theory(0.5 * mass, 0.5 * r, law::effective_youngs(kE, 0.3, kE, 0.3), 2.0).t_c / 50.0;
-  c.skin = 0.1 * r;
-  return c;
-}
 
 // Kinetic plus elastic energy, the latter (8/15) Y* sqrt(R*) delta^(5/2)
 // per contact, recomputed here from positions.
@@ -225,80 +173,6 @@ TEST(Conservation, PrefetchingChangesNoBit) {
   EXPECT_EQ(run(true, false), reference);
   if (Simulation::wide_vectors_available()) {
     EXPECT_EQ(run(true, true), reference);
-  }
-}
-
-void windowed_loads_change_no_bit(ContactLaw law, bool top);
-
-// Summing the loads in a window and writing each out once (LoadWindow,
-// with the prefetch) changes no bit either: every contact still adds onto
-// its particles in list order, from zero, the far particles of the pairs
-// wrapped across the slowest axis included. Nor does the kick and drift
-// taken at the window's front (Config::integrate_at_front_above), on steps
-// between rebuilds and recorded ones, with a free, sheared top wall. The
-// dense block tiled eight times along x, under gravity, is long enough in
-// x for a window and for wrapped pairs (a block alone has too few slices).
-TEST(Conservation, WindowedLoadsChangeNoBit) {
-  for (const ContactLaw law : {ContactLaw::liggghts, ContactLaw::yade})
-    for (const bool top : {false, true}) {
-      SCOPED_TRACE(law == ContactLaw::yade ? "YADE's law" : "the common law");
-      SCOPED_TRACE(top ? "a free top wall" : "frozen walls");
-      windowed_loads_change_no_bit(law, top);
-    }
-}
-
-// The body of the test above, for one law and one kind of upper wall.
-void windowed_loads_change_no_bit(ContactLaw law, bool top) {
-  struct Run {
-    std::int64_t slots = 0;
-    long long at_front = 0;
-  };
-  auto run = [law, top](bool windowed, bool front, bool wide, Run* seen) {
-    Config c = periodic_config(0.7, 0.5, law);
-    const int tiles = 8;
-    c.lx = tiles * kLx;
-    c.gravity = Gravity{9.81, 9.81};
-    c.prefetch_above = windowed ? 0 : static_cast<std::size_t>(-1);
-    c.integrate_at_front_above = front ? 0 : static_cast<std::size_t>(-1);
-    c.wide_vectors = wide;
-    if (top) {
-      c.top_mode = TopWallMode::free_y;
-      c.top_vx = 0.5;
-      c.top_load = 0.05;  // N: about the weight of the eight blocks
-    }
-    std::vector<ParticleInit> all;
-    for (int t = 0; t < tiles; ++t)
-      for (ParticleInit p : dense_block(true, 11 + static_cast<std::uint64_t>(t))) {
-        p.x[0] += t * kLx;
-        if (top && p.group == Group::frozen && p.x[1] > 0.5 * kLx) p.group = Group::top_wall;
-        all.push_back(p);
-      }
-    Simulation sim(c, all);
-    sim.setup();
-    for (int k = 0; k < 1500; ++k) sim.step(k % 100 == 0);
-    *seen = {sim.load_window_slots(), sim.steps_at_front()};
-    return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds(),
-                           sim.top_wall_position(), sim.top_wall_velocity_y());
-  };
-  Run seen;
-  const auto reference = run(false, true, false, &seen);
-  EXPECT_EQ(seen.slots, 0);
-  EXPECT_EQ(seen.at_front, 0) << "no window, no front";
-  EXPECT_GT(std::get<3>(reference), 2);  // the history crossed rebuilds
-  EXPECT_EQ(run(true, false, false, &seen), reference);
-  EXPECT_GT(seen.slots, 0) << "the tiled block should be summed in a window";
-  EXPECT_EQ(seen.at_front, 0);
-  EXPECT_EQ(run(true, true, false, &seen), reference);
-  if (std::string(Simulation::vector_isa()) == "scalar") {
-    EXPECT_EQ(seen.at_front, 0) << "the front integration needs the vector build";
-  } else {
-    // Never on a recorded step, nor on the one after (its pass measured
-    // nothing): 15 of each.
-    EXPECT_GT(seen.at_front, 1000) << "most steps should integrate at the front";
-    EXPECT_LE(seen.at_front, 1500 - 30);
-  }
-  if (Simulation::wide_vectors_available()) {
-    EXPECT_EQ(run(true, true, true, &seen), reference);
   }
 }
 

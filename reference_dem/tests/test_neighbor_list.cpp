@@ -288,8 +288,8 @@ TEST(NeighbourList, LoadWindowHoldsEveryBlocksPairs) {
     ASSERT_GT(w.slots, 0) << "block " << block;
     EXPECT_EQ(std::popcount(static_cast<std::uint64_t>(w.slots)), 1);
     EXPECT_LE(4 * w.slots, n);
-    // The window is the power of two from its span on (the front
-    // integration reaches a span ahead of each block's first row).
+    // The window is the power of two from its span on, no larger: a ring
+    // twice the size would only push more of the records out of L2.
     EXPECT_GT(2 * w.span, w.slots);
     EXPECT_LE(w.span, w.slots);
     std::size_t far = 0;

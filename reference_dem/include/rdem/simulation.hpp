@@ -16,6 +16,10 @@
 namespace rdem {
 namespace force {
 struct PassData;  // pass_data.hpp
+struct Ahead {    // what a pass that took the next step's kick and drift leaves for it
+  double worst = 0.0, sum = 0.0;  // its largest squared speed and their sum (NaN-sticky)
+  std::int64_t stopped_at = -1;   // the first entry of the block that blew up, where it stopped
+};
 }  // namespace force
 namespace detail {
 struct PassShare;  // simulation_internal.hpp
@@ -99,14 +103,15 @@ struct Config {
   // records fit the caches, it cost 1.5 % at 1e4. It changes the order of
   // the sums, so a run's last bits.
   std::size_t fold_above = 32768;
-  // From this many particles on, where the last pass summed its loads in a
-  // window and measured the next step's speeds, and those need no rebuild,
-  // the next pass kicks and drifts each slot as it enters its window, and no
-  // pass before it streams the records (docs/design.md §10): 0.91-0.98 of
-  // the step time at 5.1e5-1.05e6 particles, but 1.04-1.08 at 9.4e4-2.6e5,
-  // where the separate pass streams from L3. Timing only: the results are
-  // the same either way (unit tests hold them to it).
-  std::size_t integrate_at_front_above = 400000;
+  // From this many particles on, each force pass of Simulation::run but
+  // its last, where it sums the loads in a window, takes the next step's kick
+  // and drift as it writes each load out, while the records are in cache,
+  // and no pass before the next one streams them (docs/design.md §10): at
+  // 8.5e5 particles a median 0.96 of the step time of the kick and drift at
+  // the window's front that it replaced (0.90-1.04 in 12 runs), but 1.02 of
+  // the separate pass's at 9.4e4, where that streams from L3. Timing only:
+  // the results are the same either way (unit tests hold them to it).
+  std::size_t integrate_ahead_above = 400000;
 };
 
 // One contact as written to output (indices are input order).
@@ -131,6 +136,12 @@ class Simulation {
   void setup();
   // One velocity-Verlet step. If record_contacts, contacts() holds this step's.
   void step(bool record_contacts = false);
+  // n steps, to the bit as n calls of step() (the last recording, if
+  // asked). Nothing sees the state between them, so a force pass may take
+  // the next step's kick and drift as it writes each load out
+  // (Config::integrate_ahead_above). After an exception from it, the state
+  // is no step's.
+  void run(long long n, bool record_last = false);
 
   [[nodiscard]] std::size_t size() const { return pos_.size(); }
   [[nodiscard]] double time() const { return time_; }
@@ -204,8 +215,8 @@ class Simulation {
   // The window the force pass sums the loads in since the last rebuild
   // (LoadWindow; 0: none, the loads are added in place). For tests.
   [[nodiscard]] std::int64_t load_window_slots() const { return window_.slots; }
-  // Steps whose force pass integrated at its front (Config::integrate_at_front_above). For tests.
-  [[nodiscard]] long long steps_at_front() const { return steps_at_front_; }
+  // Steps whose kick and drift the force pass before took (Config::integrate_ahead_above). For tests.
+  [[nodiscard]] long long steps_ahead() const { return steps_ahead_; }
 
  private:
   // The top wall's half kick (its largest squared speed; the squares added
@@ -223,21 +234,23 @@ class Simulation {
   [[nodiscard]] Motion motion(std::size_t slot) const;
   void complete_kick();
   // Writes every particle's contact load, whole; `kicked`: the pending half
-  // kick, which needs the last loads, is done.
-  // `at_front`: the windowed pass kicks and drifts each slot as it enters
-  // its window, instead of a pass before it.
-  void compute_forces(bool update_history, bool record, bool kicked = false, bool at_front = false);
+  // kick, which needs the last loads, is done. `ahead`: another step
+  // follows unseen, so a windowed pass may take its kick and drift
+  // (integrated_ahead_).
+  void compute_forces(bool update_history, bool record, bool kicked = false, bool ahead = false);
+  void advance(bool record, bool next_follows);  // step() and run()
+  void finish_step_ahead(double top_worst, double top_sum);
   void check_finite(double sum);  // throws BlowUpError naming a non-finite particle
   void permute(const std::vector<std::int32_t>& order);
-  [[noreturn]] void report_blow_up();
+  // The worst overlap of the entries from `from` on: a pass that stopped
+  // integrating ahead at a blow-up flagged none before where it stopped.
+  [[noreturn]] void report_blow_up(std::int64_t from);
   void refresh_derived_arrays();  // after construction, permutation, gravity change
   void plan_load_window();        // after a rebuild
   // Whether the next force pass adds onto cleared loads in place (one
   // thread, no window); the integration then clears them as it streams them.
   [[nodiscard]] bool adds_loads_in_place() const { return cfg_.threads == 1 && window_.slots == 0; }
-  // Whether the windowed pass measures the next step's speeds, so that the
-  // next one may integrate at its front (Config::integrate_at_front_above).
-  [[nodiscard]] bool front_pays() const { return pos_.size() >= cfg_.integrate_at_front_above; }
+  [[nodiscard]] bool ahead_pays() const { return pos_.size() >= cfg_.integrate_ahead_above; }
   static std::int64_t force_block_pairs();  // the pass's block of entries
   // The force pass over the entries [begin, end) (force_pass.cpp).
   template <bool Yade, bool Record, bool UpdateHistory>
@@ -274,11 +287,11 @@ class Simulation {
   LoadWindow window_;
   std::vector<Load> load_ring_, far_loads_;
   bool loads_cleared_ = false;  // by the integration, for the next pass
-  // What the last windowed pass measured of the next step's first half kick
-  // (force::NextSpeeds), while nothing since has changed the motion.
-  bool next_speeds_ready_ = false;
-  double next_worst_ = 0.0, next_sum_ = 0.0;
-  long long steps_at_front_ = 0;
+  // Whether the last pass took the next step's kick and drift for every
+  // slot but the top wall's (Simulation::run), and what it measured of them.
+  bool integrated_ahead_ = false;
+  force::Ahead ahead_;
+  long long steps_ahead_ = 0;
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;
   double beta_ = 0.0;

@@ -95,6 +95,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     // (in process, 3 runs of 8 alternating rounds); four, the same.
     if (d.reach >= 0)
       ahead = force::prefetch_ahead<Windowed>(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
+    if constexpr (Windowed) window.reach(d, d.ent[k0].i);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {
       // Stages 2 and 3 run over whole groups of four: the last contact fills
@@ -244,7 +245,11 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    prefetch_reach_,
                    group_.data(),
                    cfg_.dt,
-                   windowed && out.ahead};
+                   windowed && out.ahead,
+                   windowed && out.top,
+                   cfg_.top_vx,
+                   top_vy_,
+                   window_.span};
   // The window is a copy of the pass of its own (a steady step's alone), so
   // that the pass adding in place pays nothing for it: indexing through the
   // window cost 3 % of a step at 1e4 particles.
@@ -311,6 +316,7 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked, b
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});
       out.ring = load_ring_.data();
       out.ahead = ahead && RDEM_RECORD_SIMD && ahead_pays();
+      out.top = top_wall_waits_;
     } else if (!loads_cleared_) {  // the integration did not
       for (Load& l : load_) clear_contacts(l);
     }

@@ -53,12 +53,12 @@ void Simulation::run(long long n, bool record_last) {
 
 void Simulation::advance(bool record_contacts, bool next_follows) {
   if (list_.offset.size() != pos_.size() + 1) setup();
-  double top_sum = 0.0;
-  const double top_worst = kick_top_wall(top_sum);
+  const double top_speed2 = kick_top_wall();
   if (integrated_ahead_) {
-    finish_step_ahead(top_worst, top_sum);
+    finish_step_ahead(top_speed2, record_contacts);
   } else {
-    double sum = 0.0;  // the particles' loop counts the top wall's again
+    set_top_wall_velocities();
+    double sum = 0.0;  // the particles' loop moves the top wall with the rest
     drift_bound_ += cfg_.dt * std::sqrt(integrate_particles(sum));
     check_finite(sum);
   }
@@ -67,6 +67,7 @@ void Simulation::advance(bool record_contacts, bool next_follows) {
   // A rebuild permutes the loads with everything else.
   if (drift_bound_ > 0.5 * cfg_.skin) rebuild();
   compute_forces(true, record_contacts, true, next_follows);
+  top_wall_waits_ = false;
   final_integrate();
   if (wall_averaging_) accumulate_wall_forces();
   time_ += cfg_.dt;
@@ -74,41 +75,52 @@ void Simulation::advance(bool record_contacts, bool next_follows) {
 }
 
 // The last pass took this step's kick and drift for every slot but the top
-// wall's, whose velocity kick_top_wall has just set, and measured their
-// speeds: the rest of integrate_particles, with the same arithmetic.
-void Simulation::finish_step_ahead(double top_worst, double top_sum) {
+// wall's, whose velocity needed the whole wall's load, and measured their
+// speeds: the rest of integrate_particles, with the same arithmetic. The top
+// wall's slots all move at the wall's velocity, of squared speed
+// `top_speed2`. Where this step's pass sums its loads in a window and no
+// rebuild comes first, they move as each enters the window
+// (force::WindowCursor): walked here, scattered through the slot order,
+// they had cost 3 % of a step at 8.5e5 particles.
+void Simulation::finish_step_ahead(double top_speed2, bool record) {
   integrated_ahead_ = false;
   ++steps_ahead_;
+  drift_bound_ += cfg_.dt * std::sqrt(std::max(top_speed2, ahead_.worst));
+  const double sum = ahead_.sum + top_speed2 * static_cast<double>(top_slots_.size());
+  top_wall_waits_ = !top_slots_.empty() && std::isfinite(sum) && !(drift_bound_ > 0.5 * cfg_.skin) &&
+                    cfg_.threads == 1 && window_.slots > 0 && !record;
+  if (!top_wall_waits_) {
+    set_top_wall_velocities();
 #if RDEM_RECORD_SIMD
-  for (const std::int32_t i : top_slots_) {
-    const auto s = static_cast<std::size_t>(i);
-    simd::kick_and_drift(pos_[s], mot_[s], load_[s], cfg_.dt, true);
-  }
+    for (const std::int32_t i : top_slots_) {
+      const auto s = static_cast<std::size_t>(i);
+      simd::kick_and_drift(pos_[s], mot_[s], load_[s], cfg_.dt, true);
+    }
 #endif
-  drift_bound_ += cfg_.dt * std::sqrt(std::max(top_worst, ahead_.worst));
-  check_finite(top_sum + ahead_.sum);
+  }
+  check_finite(sum);
   finish_drift();
   loads_cleared_ = false;  // the pass wrote only the walls'
 }
 
-// The top wall's half kick; its particles then move with the body's
-// velocity. Returns their largest squared speed; adds the squares to `sum`.
-double Simulation::kick_top_wall(double& sum) {
+// The top wall's half kick. Returns the squared speed its particles move
+// at (0 without any), as the particles' loop would find it.
+double Simulation::kick_top_wall() {
   const double dtf = 0.5 * cfg_.dt;
   if (cfg_.top_mode == TopWallMode::free_y) top_vy_ += dtf * (top_fy_ - cfg_.top_load) / top_mass_;
-  // With zero integration inverses, the particles' loop moves them and
-  // leaves the frozen ones at rest.
-  double worst = 0.0;
+  return top_slots_.empty() ? 0.0 : detail::squared_speed(cfg_.top_vx, top_vy_, 0.0);
+}
+
+// The top wall's particles take the body's velocity; with zero integration
+// inverses, the particles' loop then moves them and leaves the frozen ones
+// at rest.
+void Simulation::set_top_wall_velocities() {
   for (const std::int32_t i : top_slots_) {
     Motion& m = mot_[static_cast<std::size_t>(i)];
     m.vx = cfg_.top_vx;
     m.vy = top_vy_;
     m.vz = 0.0;
-    const double v2 = detail::squared_speed(m.vx, m.vy, m.vz);
-    sum += v2;
-    worst = worst > v2 ? worst : v2;
   }
-  return worst;
 }
 
 void Simulation::finish_drift() {

@@ -49,6 +49,13 @@ struct PassData {
   const std::uint8_t* __restrict group;
   double dt;
   bool ahead;
+  // top: the last pass took this step's kick and drift ahead for every
+  // slot but the top wall's, and this pass takes theirs as each enters the
+  // window, at the wall's velocity (top_vx, top_vy, 0), before any pair
+  // reads it.
+  bool top;
+  double top_vx, top_vy;
+  std::int64_t span;  // LoadWindow::span
 };
 
 // Slot s's load while it is summed, from a block whose first row is at or
@@ -107,14 +114,41 @@ struct PassData {
 struct WindowCursor {
   std::int64_t done = 0;
   bool ahead = false;
-  // Before the first block, whose first row is `first_row`.
+  std::int64_t front = 0;  // with d.top, the top wall's slots below it have moved
+  // Before the first block, whose first row is `first_row`. The far
+  // particles of the wrapped pairs go first: the first rows reach them.
   [[gnu::always_inline]] void start(const PassData& d, std::int64_t first_row, Ahead& next) {
     ahead = d.ahead;
+    if (d.top) move_top_wall(d, d.far_from, d.n);
+    reach(d, first_row);
     rows_done(d, first_row, next);
+  }
+  // Before a block whose first row is `row`: every slot it can touch.
+  [[gnu::always_inline]] void reach(const PassData& d, std::int64_t row) {
+    if (d.top && front < d.far_from) front = move_top_wall(d, front, std::min(row + d.span, d.far_from));
   }
   // Every row below `upto` is done.
   [[gnu::always_inline]] void rows_done(const PassData& d, std::int64_t upto, Ahead& next) {
+    reach(d, upto);
     done = write_out_loads(d, done, upto, ahead, next);
+  }
+
+ private:
+  // The top wall's slots in [from, to) take the wall's velocity and then
+  // the step's kick and drift, as integrate_particles takes them (their
+  // zero inverses make the kick add nothing). Returns to.
+  [[gnu::always_inline]] static std::int64_t move_top_wall(const PassData& d, std::int64_t from, std::int64_t to) {
+#if RDEM_RECORD_SIMD
+    for (; from < to; ++from) {
+      if (d.group[from] != detail::kTop) continue;
+      Motion& m = d.mot[from];
+      m.vx = d.top_vx;
+      m.vy = d.top_vy;
+      m.vz = 0.0;
+      simd::kick_and_drift(d.pos[from], m, d.loads[from], d.dt, true);
+    }
+#endif
+    return to;
   }
 };
 
@@ -136,6 +170,9 @@ template <bool Windowed>
     __builtin_prefetch(&d.pos[from], 0, kLocality);
     __builtin_prefetch(&d.mot[from], 0, kLocality);
     if constexpr (!Windowed) __builtin_prefetch(&d.loads[from], 1, 2);  // the window's are not read
+    if constexpr (Windowed) {
+      if (d.top && d.group[from] == detail::kTop) __builtin_prefetch(&d.loads[from], 0, kLocality);
+    }
   }
   return from;
 }

@@ -61,6 +61,7 @@ struct PassShare {
   std::int64_t written = 0;  // contacts, so springs, written
   int bad = 0;               // the blow-up flag
   bool ahead = false;        // the windowed pass takes the next step's kick and drift
+  bool top = false;          // ... and this step's for the top wall (Simulation::top_wall_waits_)
   force::Ahead next{};       // ... and leaves this for it
 };
 

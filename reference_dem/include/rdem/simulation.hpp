@@ -106,11 +106,12 @@ struct Config {
   // From this many particles on, each force pass of Simulation::run but
   // its last, where it sums the loads in a window, takes the next step's kick
   // and drift as it writes each load out, while the records are in cache,
-  // and no pass before the next one streams them (docs/design.md §10): at
-  // 8.5e5 particles a median 0.96 of the step time of the kick and drift at
-  // the window's front that it replaced (0.90-1.04 in 12 runs), but 1.02 of
-  // the separate pass's at 9.4e4, where that streams from L3. Timing only:
-  // the results are the same either way (unit tests hold them to it).
+  // and no pass before the next one streams them; the next pass moves the
+  // top wall's slots as they enter its window (docs/design.md §10). At
+  // 8.5e5 particles 0.93 of the step time of the kick and drift at the
+  // window's front that it replaced, but 1.02 of the separate pass's at
+  // 9.4e4, where that streams from L3. Timing only: the results are the
+  // same either way (unit tests hold them to it).
   std::size_t integrate_ahead_above = 400000;
 };
 
@@ -219,11 +220,12 @@ class Simulation {
   [[nodiscard]] long long steps_ahead() const { return steps_ahead_; }
 
  private:
-  // The top wall's half kick (its largest squared speed; the squares added
-  // to `sum`), then the particles' kick (contact and body forces) and drift,
+  // The top wall's half kick (its particles' squared speed) and their new
+  // velocity, then the particles' kick (contact and body forces) and drift,
   // which returns the largest squared speed (NaN-sticky through `sum`), and
   // the bookkeeping after a drift, either way.
-  double kick_top_wall(double& sum);
+  double kick_top_wall();
+  void set_top_wall_velocities();
   double integrate_particles(double& sum);
   void finish_drift();
   void final_integrate();
@@ -239,7 +241,7 @@ class Simulation {
   // (integrated_ahead_).
   void compute_forces(bool update_history, bool record, bool kicked = false, bool ahead = false);
   void advance(bool record, bool next_follows);  // step() and run()
-  void finish_step_ahead(double top_worst, double top_sum);
+  void finish_step_ahead(double top_speed2, bool record);
   void check_finite(double sum);  // throws BlowUpError naming a non-finite particle
   void permute(const std::vector<std::int32_t>& order);
   // The worst overlap of the entries from `from` on: a pass that stopped
@@ -291,6 +293,9 @@ class Simulation {
   // slot but the top wall's (Simulation::run), and what it measured of them.
   bool integrated_ahead_ = false;
   force::Ahead ahead_;
+  // Whether the top wall's slots wait for this step's windowed pass to move
+  // them (finish_step_ahead).
+  bool top_wall_waits_ = false;
   long long steps_ahead_ = 0;
   std::vector<double> pair_yeff_, pair_geff_, pair_mu_;  // per material pair
   int nmat_ = 0;

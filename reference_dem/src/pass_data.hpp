@@ -137,7 +137,8 @@ struct WindowCursor {
   // The top wall's slots in [from, to) take the wall's velocity and then
   // the step's kick and drift, as integrate_particles takes them (their
   // zero inverses make the kick add nothing). Returns to.
-  [[gnu::always_inline]] static std::int64_t move_top_wall(const PassData& d, std::int64_t from, std::int64_t to) {
+  [[gnu::always_inline]] static std::int64_t move_top_wall([[maybe_unused]] const PassData& d,
+                                                           [[maybe_unused]] std::int64_t from, std::int64_t to) {
 #if RDEM_RECORD_SIMD
     for (; from < to; ++from) {
       if (d.group[from] != detail::kTop) continue;

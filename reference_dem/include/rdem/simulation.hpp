@@ -109,10 +109,11 @@ struct Config {
   // and no pass before the next one streams them; the next pass moves the
   // top wall's slots as they enter its window (docs/design.md §10). At
   // 8.5e5 particles 0.93 of the step time of the kick and drift at the
-  // window's front that it replaced, but 1.02 of the separate pass's at
-  // 9.4e4, where that streams from L3. Timing only: the results are the
-  // same either way (unit tests hold them to it).
-  std::size_t integrate_ahead_above = 400000;
+  // window's front that it replaced; against the separate pass, 0.93 at
+  // 2.6e5, 0.96-0.99 at 9.4e4, but 1.01 at 4.2e4, where that streams from
+  // L3. Timing only: the results are the same either way (unit tests hold
+  // them to it).
+  std::size_t integrate_ahead_above = 65536;
 };
 
 // One contact as written to output (indices are input order).

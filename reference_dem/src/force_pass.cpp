@@ -310,7 +310,7 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked, b
   int bad = 0;
   if (cfg_.threads == 1) {
     detail::PassShare out{0, load_.data(), shear_out_.data(), normal_out_.data(), record ? &contacts_ : nullptr};
-    if (window_.slots > 0 && update_history && !record) {
+    if (windowed_pass(update_history, record)) {
       // Every slot's window entry starts at zero, as a far particle's does.
       std::fill(load_ring_.begin(), load_ring_.end(), Load{});
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});

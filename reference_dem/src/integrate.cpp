@@ -88,16 +88,14 @@ void Simulation::finish_step_ahead(double top_speed2, bool record) {
   drift_bound_ += cfg_.dt * std::sqrt(std::max(top_speed2, ahead_.worst));
   const double sum = ahead_.sum + top_speed2 * static_cast<double>(top_slots_.size());
   top_wall_waits_ = !top_slots_.empty() && std::isfinite(sum) && !(drift_bound_ > 0.5 * cfg_.skin) &&
-                    cfg_.threads == 1 && window_.slots > 0 && !record;
-  if (!top_wall_waits_) {
-    set_top_wall_velocities();
+                    windowed_pass(true, record);
 #if RDEM_RECORD_SIMD
+  if (!top_wall_waits_)
     for (const std::int32_t i : top_slots_) {
       const auto s = static_cast<std::size_t>(i);
-      simd::kick_and_drift(pos_[s], mot_[s], load_[s], cfg_.dt, true);
+      simd::move_with_top_wall(pos_[s], mot_[s], load_[s], cfg_.top_vx, top_vy_, cfg_.dt);
     }
 #endif
-  }
   check_finite(sum);
   finish_drift();
   loads_cleared_ = false;  // the pass wrote only the walls'

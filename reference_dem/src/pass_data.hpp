@@ -134,20 +134,13 @@ struct WindowCursor {
   }
 
  private:
-  // The top wall's slots in [from, to) take the wall's velocity and then
-  // the step's kick and drift, as integrate_particles takes them (their
-  // zero inverses make the kick add nothing). Returns to.
+  // The top wall's slots in [from, to) (simd::move_with_top_wall). Returns to.
   [[gnu::always_inline]] static std::int64_t move_top_wall([[maybe_unused]] const PassData& d,
                                                            [[maybe_unused]] std::int64_t from, std::int64_t to) {
 #if RDEM_RECORD_SIMD
-    for (; from < to; ++from) {
-      if (d.group[from] != detail::kTop) continue;
-      Motion& m = d.mot[from];
-      m.vx = d.top_vx;
-      m.vy = d.top_vy;
-      m.vz = 0.0;
-      simd::kick_and_drift(d.pos[from], m, d.loads[from], d.dt, true);
-    }
+    for (; from < to; ++from)
+      if (d.group[from] == detail::kTop)
+        simd::move_with_top_wall(d.pos[from], d.mot[from], d.loads[from], d.top_vx, d.top_vy, d.dt);
 #endif
     return to;
   }

@@ -180,6 +180,17 @@ struct Kicked {
   return kick_and_drift(p, m, load_force(l), load_torque(l), dt, pending);
 }
 
+// A top wall's slot takes the wall's velocity (vx, vy, 0) and the step's
+// kick and drift, as the integration takes them after the wall's half kick
+// (its zero inverses make the kick add nothing).
+[[gnu::always_inline]] inline void move_with_top_wall(PosRad& p, Motion& m, const Load& l, double vx, double vy,
+                                                      double dt) {
+  m.vx = vx;
+  m.vy = vy;
+  m.vz = 0.0;
+  kick_and_drift(p, m, l, dt, true);
+}
+
 // initial_integrate's loop over whole groups of four from i, as the scalar
 // loop: each record is one vector, and the fourth lanes ride along
 // unchanged (the kick and drift add zero there). Advances i past them. The

@@ -253,6 +253,10 @@ class Simulation {
   // Whether the next force pass adds onto cleared loads in place (one
   // thread, no window); the integration then clears them as it streams them.
   [[nodiscard]] bool adds_loads_in_place() const { return cfg_.threads == 1 && window_.slots == 0; }
+  // Whether the next force pass sums its loads in the window (LoadWindow).
+  [[nodiscard]] bool windowed_pass(bool update_history, bool record) const {
+    return cfg_.threads == 1 && window_.slots > 0 && update_history && !record;
+  }
   [[nodiscard]] bool ahead_pays() const { return pos_.size() >= cfg_.integrate_ahead_above; }
   static std::int64_t force_block_pairs();  // the pass's block of entries
   // The force pass over the entries [begin, end) (force_pass.cpp).

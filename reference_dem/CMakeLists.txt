@@ -38,9 +38,10 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_history.cpp
       tests/test_conservation.cpp
       tests/test_windowed_pass.cpp
+      tests/test_window_cursor.cpp
       tests/test_shear_build.cpp
       tests/test_relaxation.cpp
-    LIBS reference_dem::reference_dem)
+    LIBS reference_dem::reference_dem OpenMP::OpenMP_CXX)
 endif()
 
 # The force pass's prefetches are timing only, so no result shows when the

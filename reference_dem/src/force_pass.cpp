@@ -84,6 +84,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
   [[maybe_unused]] std::conditional_t<Yade, force::PreviousNormals, force::NoPreviousNormals> prev;
   std::int64_t out = 0;
   std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
+  [[maybe_unused]] std::int64_t near = ahead;  // and the next to bring into L1 (prefetch_near)
   force::WindowCursor window;
   if constexpr (Windowed) window.start(d, begin < end ? d.ent[begin].i : d.n, *next);
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
@@ -93,8 +94,11 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     // Through the rows of the block after next: two blocks ahead hide the
     // misses. One ahead took 1-2 % more time at 8.5e5 and 9.4e4 particles
     // (in process, 3 runs of 8 alternating rounds); four, the same.
-    if (d.reach >= 0)
-      ahead = force::prefetch_ahead<Windowed>(d, ahead, std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1);
+    if (d.reach >= 0) {
+      const std::int64_t last = std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1;
+      ahead = force::prefetch_ahead<Windowed>(d, ahead, last);
+      if constexpr (Windowed) near = force::prefetch_near(d, near, last);
+    }
     if constexpr (Windowed) window.reach(d, d.ent[k0].i);
     const int m = force::filter(d, k0, nb, b);
     if (m > 0) {

@@ -177,10 +177,11 @@ template <bool Windowed>
 // and drift of the step taken ahead wait on them. So the rows through entry
 // `last`, and kNearSlots past them (a row's own column and the next two),
 // are asked for once more, into L1. In process against the pass without it
-// (10 alternating rounds each, 2026-12-18): 0.90-0.94 of the step time at
-// 8.5e5 particles (reach about 4,000) with 64-128 slots, 0.96 at 2.6e5 and
-// 0.95 at 1.05e6; 32 slots gave 0.96 and 160-256 0.95-1.04 at 8.5e5. At
-// 9.4e4 (reach about 1,400), where L2 still holds the records, it cost 2-3 %.
+// (10 alternating rounds each, 2026-12-18): 0.91-0.94 of the step time at
+// 8.5e5 particles (reach about 4,000) with 64-128 slots (the AVX2 copy
+// 0.90), 0.96-0.97 at 2.6e5 and 0.94-0.97 at 1.05e6; 32 slots gave 0.96
+// and 160-256 0.95-1.04 at 8.5e5. At 9.4e4 (reach about 1,400), where L2
+// still holds the records, it cost 2-3 %.
 inline constexpr std::int64_t kNearReach = 2048, kNearSlots = 96;
 [[gnu::always_inline]] inline std::int64_t prefetch_near(const PassData& d, std::int64_t from, std::int64_t last) {
   if (d.reach < kNearReach) return from;

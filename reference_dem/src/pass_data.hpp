@@ -181,7 +181,8 @@ template <bool Windowed>
 // 8.5e5 particles (reach about 4,000) with 64-128 slots (the AVX2 copy
 // 0.90), 0.96-0.97 at 2.6e5 and 0.94-0.97 at 1.05e6; 32 slots gave 0.96
 // and 160-256 0.95-1.04 at 8.5e5. At 9.4e4 (reach about 1,400), where L2
-// still holds the records, it cost 2-3 %.
+// still holds the records, it cost 2-3 %. Unconfirmed: half an hour later,
+// three more runs at 8.5e5 gave 1.007-1.021 (design §10).
 inline constexpr std::int64_t kNearReach = 2048, kNearSlots = 96;
 [[gnu::always_inline]] inline std::int64_t prefetch_near(const PassData& d, std::int64_t from, std::int64_t last) {
   if (d.reach < kNearReach) return from;

@@ -146,6 +146,14 @@ struct WindowCursor {
   }
 };
 
+// The records the pairs read of slot s: its geometry and its motion.
+// Always inlined, as the callers below (GCC drops prefetch-only calls).
+template <int Locality>
+[[gnu::always_inline]] inline void prefetch_records(const PassData& d, std::int64_t s) {
+  __builtin_prefetch(&d.pos[s], 0, Locality);
+  __builtin_prefetch(&d.mot[s], 0, Locality);
+}
+
 // Every pair's second particle lies at most d.reach slots past its row
 // (forward_reach), so asking, in slot order, for the records of every
 // particle up to that far past the row of entry `last` brings each one into
@@ -161,8 +169,7 @@ template <bool Windowed>
   // alternating rounds, twice at 8.5e5). Measured for that copy only.
   constexpr int kLocality = Windowed ? 3 : 2;
   for (; from < to; ++from) {
-    __builtin_prefetch(&d.pos[from], 0, kLocality);
-    __builtin_prefetch(&d.mot[from], 0, kLocality);
+    prefetch_records<kLocality>(d, from);
     if constexpr (!Windowed) __builtin_prefetch(&d.loads[from], 1, 2);  // the window's are not read
     if constexpr (Windowed) {
       if (d.top && d.group[from] == detail::kTop) __builtin_prefetch(&d.loads[from], 0, kLocality);
@@ -187,10 +194,7 @@ inline constexpr std::int64_t kNearReach = 2048, kNearSlots = 96;
 [[gnu::always_inline]] inline std::int64_t prefetch_near(const PassData& d, std::int64_t from, std::int64_t last) {
   if (d.reach < kNearReach) return from;
   const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + kNearSlots);
-  for (; from < to; ++from) {
-    __builtin_prefetch(&d.pos[from], 0, 3);
-    __builtin_prefetch(&d.mot[from], 0, 3);
-  }
+  for (; from < to; ++from) prefetch_records<3>(d, from);
   return from;
 }
 

@@ -85,6 +85,7 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
   std::int64_t out = 0;
   std::int64_t ahead = begin < end ? d.ent[begin].i : 0;  // the next slot to prefetch
   [[maybe_unused]] std::int64_t near = ahead;  // and the next to bring into L1 (prefetch_near)
+  [[maybe_unused]] std::int64_t far = 0;       // and the next far pair's (prefetch_far)
   force::WindowCursor window;
   if constexpr (Windowed) window.start(d, begin < end ? d.ent[begin].i : d.n, *next);
   for (std::int64_t k0 = begin; k0 < end; k0 += kBlock) {
@@ -97,7 +98,10 @@ template <bool Yade, bool Record, bool UpdateHistory, bool Windowed>
     if (d.reach >= 0) {
       const std::int64_t last = std::min<std::int64_t>(end, k0 + 3 * kBlock) - 1;
       ahead = force::prefetch_ahead<Windowed>(d, ahead, last);
-      if constexpr (Windowed) near = force::prefetch_near(d, near, last);
+      if constexpr (Windowed) {
+        near = force::prefetch_near(d, near, last);
+        far = force::prefetch_far(d, far, last);
+      }
     }
     if constexpr (Windowed) window.reach(d, d.ent[k0].i);
     const int m = force::filter(d, k0, nb, b);
@@ -242,7 +246,10 @@ void Simulation::force_pairs(std::int64_t begin, std::int64_t end, detail::PassS
                    window_.slots - 1,
                    window_.slots,
                    far_loads_.data(),
-                   window_.far_from,
+                   window_.far.data(),
+                   static_cast<std::int64_t>(window_.far_particles()),
+                   window_.far_index.data(),
+                   window_.far_reads.data(),
                    inverse_.data(),
                    detail::Periodic(cfg_),
                    static_cast<std::int64_t>(pos_.size()),
@@ -316,6 +323,8 @@ void Simulation::compute_forces(bool update_history, bool record, bool kicked, b
     detail::PassShare out{0, load_.data(), shear_out_.data(), normal_out_.data(), record ? &contacts_ : nullptr};
     if (windowed_pass(update_history, record)) {
       // Every slot's window entry starts at zero, as a far particle's does.
+      // (Zeroing each far load as the window took it, instead, measured
+      // 0.944 of the old step time at 8.5e5 particles against 0.921.)
       std::fill(load_ring_.begin(), load_ring_.end(), Load{});
       std::fill(far_loads_.begin(), far_loads_.end(), Load{});
       out.ring = load_ring_.data();

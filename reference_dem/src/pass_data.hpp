@@ -32,12 +32,17 @@ struct PassData {
   Load* __restrict loads;  // where the pass leaves every particle's load, whole
   // The window the loads are summed in (LoadWindow), for the pass's copy
   // that has one: slot s's at ring[s & ring_mask] from the block that first
-  // adds to it until its own row is done, or, for a wrapped pair's far
-  // particle, at far[s - far_from] until the window reaches s.
+  // adds to it until its own row is done, or, for a far pair's far
+  // particle, at far[far_index[s]] until the window reaches s. far_slots
+  // are the far particles in slot order (far_count of them), far_reads the
+  // far pairs; both end in LoadWindow::kFarEnd.
   Load* __restrict ring;
   std::int64_t ring_mask, ring_slots;
   Load* __restrict far;
-  std::int64_t far_from;
+  const std::int32_t* __restrict far_slots;
+  std::int64_t far_count;
+  const std::int32_t* __restrict far_index;
+  const FarRead* __restrict far_reads;
   const Inverse* __restrict inverse;  // the fourth lanes of a load written whole
   detail::Periodic box;
   std::int64_t n;      // particles
@@ -61,7 +66,7 @@ struct PassData {
 // Slot s's load while it is summed, from a block whose first row is at or
 // past `done` (the slots below are written out).
 [[gnu::always_inline]] inline Load& load_of(const PassData& d, std::int64_t s, std::int64_t done) {
-  return s - done < d.ring_slots ? d.ring[s & d.ring_mask] : d.far[s - d.far_from];
+  return s - done < d.ring_slots ? d.ring[s & d.ring_mask] : d.far[d.far_index[s]];
 }
 
 // Writes out the loads of the slots [done, upto), whose rows are all done,
@@ -72,11 +77,14 @@ struct PassData {
 // here instead, while their records are still in cache, and only the walls'
 // loads, which the step's bookkeeping reads, are written. No pair of this
 // pass reads a slot after its row is done: each pair's second particle lies
-// past its row (forward_reach), and the far ones are written out last.
+// past its row. A far particle's entry starts from what the far pairs
+// added (`far_next`: the first far particle not yet reached, at slot
+// `far_slot`, kept apart so that a slot that is not far costs a compare).
 // Returns upto.
 [[gnu::always_inline]] inline std::int64_t write_out_loads(const PassData& d, std::int64_t done, std::int64_t upto,
                                                           [[maybe_unused]] bool ahead,
-                                                          [[maybe_unused]] Ahead& speeds) {
+                                                          [[maybe_unused]] Ahead& speeds, std::int64_t& far_next,
+                                                          std::int64_t& far_slot) {
   for (; done < upto; ++done) {
     Load& r = d.ring[done & d.ring_mask];
     const Inverse& w = d.inverse[done];
@@ -101,7 +109,12 @@ struct PassData {
     d.loads[done].inv_inertia = w.inertia;
 #endif
     const std::int64_t next = done + d.ring_slots;
-    r = next >= d.far_from && next < d.n ? d.far[next - d.far_from] : Load{};
+    if (next == far_slot) [[unlikely]] {
+      r = d.far[far_next];
+      far_slot = d.far_slots[++far_next];
+    } else {
+      r = Load{};
+    }
   }
   return upto;
 }
@@ -114,33 +127,52 @@ struct PassData {
 struct WindowCursor {
   std::int64_t done = 0;
   bool ahead = false;
-  std::int64_t front = 0;  // with d.top, the top wall's slots below it have moved
+  std::int64_t front = 0;     // with d.top, the top wall's slots below it have moved
+  std::int64_t far_next = 0;  // the first far particle the window has not reached
+  std::int64_t far_slot = 0;  // and its slot
+  std::int64_t far_front = 0;  // the first far particle at or past `front`
   // Before the first block, whose first row is `first_row`. The far
-  // particles of the wrapped pairs go first: the first rows reach them.
+  // particles go first: a far pair reads its far particle a window or more
+  // before the front reaches it.
   [[gnu::always_inline]] void start(const PassData& d, std::int64_t first_row, Ahead& next) {
     ahead = d.ahead;
-    if (d.top) move_top_wall(d, d.far_from, d.n);
+    far_slot = d.far_slots[0];
+    if (d.top) {
+      for (std::int64_t f = 0; f < d.far_count; ++f) move_if_top_wall(d, d.far_slots[f]);
+    }
     reach(d, first_row);
     rows_done(d, first_row, next);
   }
   // Before a block whose first row is `row`: every slot it can touch.
   [[gnu::always_inline]] void reach(const PassData& d, std::int64_t row) {
-    if (d.top && front < d.far_from) front = move_top_wall(d, front, std::min(row + d.span, d.far_from));
+    if (d.top && front < d.n) front = move_top_wall(d, front, std::min(row + d.span, d.n));
   }
   // Every row below `upto` is done.
   [[gnu::always_inline]] void rows_done(const PassData& d, std::int64_t upto, Ahead& next) {
     reach(d, upto);
-    done = write_out_loads(d, done, upto, ahead, next);
+    done = write_out_loads(d, done, upto, ahead, next, far_next, far_slot);
   }
 
  private:
-  // The top wall's slots in [from, to) (simd::move_with_top_wall). Returns to.
-  [[gnu::always_inline]] static std::int64_t move_top_wall([[maybe_unused]] const PassData& d,
-                                                           [[maybe_unused]] std::int64_t from, std::int64_t to) {
+  // Slot s, if it is the top wall's (simd::move_with_top_wall).
+  [[gnu::always_inline]] static void move_if_top_wall([[maybe_unused]] const PassData& d,
+                                                      [[maybe_unused]] std::int64_t s) {
 #if RDEM_RECORD_SIMD
-    for (; from < to; ++from)
-      if (d.group[from] == detail::kTop)
-        simd::move_with_top_wall(d.pos[from], d.mot[from], d.loads[from], d.top_vx, d.top_vy, d.dt);
+    if (d.group[s] == detail::kTop)
+      simd::move_with_top_wall(d.pos[s], d.mot[s], d.loads[s], d.top_vx, d.top_vy, d.dt);
+#endif
+  }
+  // The top wall's slots in [from, to) but the far ones, which moved first.
+  // Returns to.
+  [[gnu::always_inline]] std::int64_t move_top_wall([[maybe_unused]] const PassData& d,
+                                                    [[maybe_unused]] std::int64_t from, std::int64_t to) {
+#if RDEM_RECORD_SIMD
+    for (; from < to; ++from) {
+      if (d.group[from] != detail::kTop) continue;
+      while (d.far_slots[far_front] < from) ++far_front;
+      if (d.far_slots[far_front] == from) continue;
+      simd::move_with_top_wall(d.pos[from], d.mot[from], d.loads[from], d.top_vx, d.top_vy, d.dt);
+    }
 #endif
     return to;
   }
@@ -195,6 +227,18 @@ inline constexpr std::int64_t kNearReach = 2048, kNearSlots = 96;
   if (d.reach < kNearReach) return from;
   const std::int64_t to = std::min<std::int64_t>(d.n, std::int64_t{d.ent[last].i} + kNearSlots);
   for (; from < to; ++from) prefetch_records<3>(d, from);
+  return from;
+}
+
+// The far particles of the far pairs through entry `last`, which the
+// stream of slots a reach ahead of the rows does not hold (LoadWindow::
+// far_reads, from `from` on). Returns the next far pair to ask for.
+[[gnu::always_inline]] inline std::int64_t prefetch_far(const PassData& d, std::int64_t from, std::int64_t last) {
+  // Their far loads too, for writing, took 1.03 of the old step time where
+  // without them it took 0.94 (in process, 8.5e5 particles, both with the
+  // far loads zeroed as the window took them).
+  for (; d.far_reads[from].entry <= last; ++from)
+    prefetch_records<2>(d, d.far_reads[from].slot);
   return from;
 }
 

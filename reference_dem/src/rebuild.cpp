@@ -82,6 +82,7 @@ void Simulation::rebuild() {
     return;
   }
   grid_.set_folding(pos_.size() >= cfg_.fold_above);
+  grid_.set_strip_slice(pos_.size() >= cfg_.strip_above ? cfg_.strip_slice_cells : 0);
   grid_.assign(view(), dom, cell);
   if (cfg_.reorder) {
     permute(grid_.sorted());
@@ -100,10 +101,11 @@ void Simulation::rebuild() {
 // particles, where they stay in cache, the streaming stores would only push
 // them out of it.
 void Simulation::plan_load_window() {
-  window_ = prefetch_reach_ >= 0 && cfg_.threads == 1
-                ? load_window(list_, static_cast<std::int64_t>(pos_.size()), force_block_pairs())
-                : LoadWindow{};
-  const auto far = static_cast<std::size_t>(window_.slots > 0 ? pos_.size() - static_cast<std::size_t>(window_.far_from) : 0);
+  if (prefetch_reach_ >= 0 && cfg_.threads == 1)
+    rdem::plan_load_window(list_, static_cast<std::int64_t>(pos_.size()), force_block_pairs(), prefetch_reach_, window_);
+  else
+    window_ = LoadWindow{};
+  const std::size_t far = window_.far_particles();
   detail::reserve_room(load_ring_, static_cast<std::size_t>(window_.slots));
   load_ring_.resize(static_cast<std::size_t>(window_.slots));
   detail::reserve_room(far_loads_, far);

@@ -6,6 +6,7 @@
 // one pair of the whole list, and in a bed it is seldom a wall's contact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,10 +16,12 @@ namespace rdem::test {
 namespace {
 
 #if RDEM_RECORD_SIMD
-// Slots 0..63, every third one the top wall's; the wrapped pairs' far
-// particles from slot 48 on.
+// Slots 0..63, every third one the top wall's. The far particles are
+// spread as a strip's edge spreads them, and a wall's far slot moves at the
+// start and never again: a second move would put it 1.0 on in x, not 0.5.
 struct WallSlots {
-  static constexpr std::int64_t kN = 64, kSpan = 9, kFarFrom = 48;
+  static constexpr std::int64_t kN = 64, kSpan = 9;
+  std::vector<std::int32_t> far{21, 22, 30, 48, 50, 51, 54, 57, 60, 63, LoadWindow::kFarEnd};
   static constexpr double kDt = 0.25, kVx = 2.0;  // a step moves a wall slot by 0.5 in x, exactly
   std::vector<PosRad> pos = std::vector<PosRad>(kN);
   std::vector<Motion> mot = std::vector<Motion>(kN);
@@ -44,7 +47,10 @@ struct WallSlots {
                            .ring_mask = 0,
                            .ring_slots = 0,
                            .far = nullptr,
-                           .far_from = kFarFrom,
+                           .far_slots = far.data(),
+                           .far_count = static_cast<std::int64_t>(far.size()) - 1,
+                           .far_index = nullptr,
+                           .far_reads = nullptr,
                            .inverse = nullptr,
                            .box = detail::Periodic(Config{}),
                            .n = kN,
@@ -57,12 +63,13 @@ struct WallSlots {
                            .top_vy = 0.0,
                            .span = kSpan};
   }
-  // Each of the wall's slots has moved once if `moved(s)`, else not at all.
-  template <class Moved>
-  void expect(Moved moved, std::int64_t row) const {
+  [[nodiscard]] bool is_far(std::int64_t s) const { return std::find(far.begin(), far.end(), s) != far.end(); }
+  // Each of the wall's slots has moved once if it is far or s < reached,
+  // else not at all.
+  void expect(std::int64_t reached, std::int64_t row) const {
     for (std::int64_t s = 0; s < kN; ++s) {
       if (group[static_cast<std::size_t>(s)] != detail::kTop) continue;
-      EXPECT_EQ(pos[static_cast<std::size_t>(s)].x, moved(s) ? kDt * kVx : 0.0)
+      EXPECT_EQ(pos[static_cast<std::size_t>(s)].x, is_far(s) || s < reached ? kDt * kVx : 0.0)
           << "the top wall's slot " << s << " before the block from row " << row;
     }
   }
@@ -74,12 +81,12 @@ TEST(WindowCursor, MovesTheTopWallJustAsFarAsABlockReaches) {
   force::WindowCursor cursor;
   force::Ahead next;
   cursor.start(d, 0, next);
-  w.expect([](std::int64_t s) { return s >= WallSlots::kFarFrom || s < WallSlots::kSpan; }, 0);
+  w.expect(WallSlots::kSpan, 0);
   // Rows that reach a wall slot's edge exactly (3 + 9 = 12), repeat a row,
-  // cross the far ones' start and go past it.
-  for (const std::int64_t row : {3, 3, 4, 20, 38, 39, 40, 63}) {
+  // reach far slots and pass them, and reach the last slot.
+  for (const std::int64_t row : {3, 3, 4, 12, 13, 20, 38, 39, 40, 55, 63}) {
     cursor.reach(d, row);
-    w.expect([row](std::int64_t s) { return s >= WallSlots::kFarFrom || s < row + WallSlots::kSpan; }, row);
+    w.expect(std::min(row + WallSlots::kSpan, WallSlots::kN), row);
   }
 }
 #else

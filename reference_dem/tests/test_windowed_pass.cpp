@@ -16,15 +16,21 @@ namespace {
 // The dense block tiled eight times along x, under gravity: long enough in
 // x for a window and for pairs wrapped across it (a block alone has too
 // few slices). `top`: its upper frozen layer is a free, sheared top wall.
+// `strips`: tiled four times along x and twice along z, and its cell grid
+// cut into strips two or three cells wide, so that many particles are far
+// ones, across a strip's edge.
 struct TiledBed {
   Config config;
   std::vector<ParticleInit> particles;
 };
-TiledBed tiled_bed(ContactLaw law, bool top) {
+TiledBed tiled_bed(ContactLaw law, bool top, bool strips = false) {
   TiledBed bed{periodic_config(0.7, 0.5, law), {}};
   Config& c = bed.config;
-  const int tiles = 8;
-  c.lx = tiles * kLx;
+  const int tiles = 8, along_z = strips ? 2 : 1, along_x = tiles / along_z;
+  c.lx = along_x * kLx;
+  c.lz = along_z * kLz;
+  c.strip_above = strips ? 0 : static_cast<std::size_t>(-1);
+  c.strip_slice_cells = 12;
   c.gravity = Gravity{9.81, 9.81};
   if (top) {
     c.top_mode = TopWallMode::free_y;
@@ -33,8 +39,18 @@ TiledBed tiled_bed(ContactLaw law, bool top) {
   }
   for (int t = 0; t < tiles; ++t)
     for (ParticleInit p : dense_block(true, 11 + static_cast<std::uint64_t>(t))) {
-      p.x[0] += t * kLx;
-      if (top && p.group == Group::frozen && p.x[1] > 0.5 * kLx) p.group = Group::top_wall;
+      p.x[0] += (t % along_x) * kLx;
+      p.x[2] += (t / along_x) * kLz;
+      if (top && p.group == Group::frozen && p.x[1] > 0.5 * kLx) {
+        p.group = Group::top_wall;
+        // In strips, half a spacing along z and a little lower, so that
+        // the wall touches free particles across a strip's edge: its far
+        // slots then move before the window reaches them.
+        if (strips) {
+          p.x[1] -= 0.0015;
+          p.x[2] += 0.005;
+        }
+      }
       bed.particles.push_back(p);
     }
   return bed;
@@ -49,12 +65,20 @@ struct Pass {
 
 struct Seen {
   std::int64_t slots = 0;
+  std::size_t far = 0;
+  std::int32_t strip = 0;
   long long ahead = 0;
 };
 
+struct Bed {
+  ContactLaw law = ContactLaw::liggghts;
+  bool top = false;
+  bool strips = false;
+};
+
 // 1500 steps of the tiled bed, contacts recorded every 100th.
-auto tiled_run(ContactLaw law, bool top, const Pass& pass, Seen* seen) {
-  TiledBed bed = tiled_bed(law, top);
+auto tiled_run(const Bed& kind, const Pass& pass, Seen* seen) {
+  TiledBed bed = tiled_bed(kind.law, kind.top, kind.strips);
   bed.config.prefetch_above = pass.windowed ? 0 : static_cast<std::size_t>(-1);
   bed.config.integrate_ahead_above = pass.ahead ? 0 : static_cast<std::size_t>(-1);
   bed.config.wide_vectors = pass.wide;
@@ -67,25 +91,33 @@ auto tiled_run(ContactLaw law, bool top, const Pass& pass, Seen* seen) {
       for (int k = 0; k < 100; ++k) sim.step(k == 99);
     }
   }
-  *seen = {sim.load_window_slots(), sim.steps_ahead()};
+  *seen = {sim.load_window_slots(), sim.load_window_far(), sim.cell_strip_width(), sim.steps_ahead()};
   return std::make_tuple(sim.positions(), sim.velocities(), sim.angular_velocities(), sim.rebuilds(),
                          sim.top_wall_position(), sim.top_wall_velocity_y());
 }
 
-void windowed_pass_changes_no_bit(ContactLaw law, bool top) {
+void windowed_pass_changes_no_bit(const Bed& bed) {
   Seen seen;
-  const auto reference = tiled_run(law, top, Pass{}, &seen);
+  const auto reference = tiled_run(bed, Pass{}, &seen);
   EXPECT_EQ(seen.slots, 0);
   EXPECT_GT(std::get<3>(reference), 2);  // the history crossed rebuilds
-  EXPECT_EQ(tiled_run(law, top, Pass{.windowed = true}, &seen), reference);
+  EXPECT_EQ(tiled_run(bed, Pass{.windowed = true}, &seen), reference);
   EXPECT_GT(seen.slots, 0) << "the tiled bed should be summed in a window";
-  EXPECT_EQ(tiled_run(law, top, Pass{.windowed = true, .run = true}, &seen), reference);
+  EXPECT_GT(seen.far, 0U) << "some pairs wrap across x";
+  if (bed.strips) {
+    EXPECT_GE(seen.strip, 2);
+    // The wrap across x alone makes at most a slice of its 22 far.
+    EXPECT_GT(16 * seen.far, 2304U) << "a strip's edge should make far particles";
+  } else {
+    EXPECT_EQ(seen.strip, 0);
+  }
+  EXPECT_EQ(tiled_run(bed, Pass{.windowed = true, .run = true}, &seen), reference);
   EXPECT_EQ(seen.ahead, 0) << "below Config::integrate_ahead_above";
-  EXPECT_EQ(tiled_run(law, top, Pass{.ahead = true, .run = true}, &seen), reference);
+  EXPECT_EQ(tiled_run(bed, Pass{.ahead = true, .run = true}, &seen), reference);
   EXPECT_EQ(seen.ahead, 0) << "no window, nothing ahead";
-  EXPECT_EQ(tiled_run(law, top, Pass{.windowed = true, .ahead = true}, &seen), reference);
+  EXPECT_EQ(tiled_run(bed, Pass{.windowed = true, .ahead = true}, &seen), reference);
   EXPECT_EQ(seen.ahead, 0) << "step() alone never takes the next step";
-  EXPECT_EQ(tiled_run(law, top, Pass{.windowed = true, .ahead = true, .run = true}, &seen), reference);
+  EXPECT_EQ(tiled_run(bed, Pass{.windowed = true, .ahead = true, .run = true}, &seen), reference);
   if (std::string(Simulation::vector_isa()) == "scalar") {
     EXPECT_EQ(seen.ahead, 0) << "taking the next step needs the vector build";
   } else {
@@ -95,7 +127,7 @@ void windowed_pass_changes_no_bit(ContactLaw law, bool top) {
     EXPECT_LE(seen.ahead, 15 * 99);
   }
   if (Simulation::wide_vectors_available()) {
-    EXPECT_EQ(tiled_run(law, top, Pass{.windowed = true, .ahead = true, .wide = true, .run = true}, &seen), reference);
+    EXPECT_EQ(tiled_run(bed, Pass{.windowed = true, .ahead = true, .wide = true, .run = true}, &seen), reference);
   }
 }
 
@@ -110,8 +142,18 @@ TEST(WindowedPass, ChangesNoBit) {
     for (const bool top : {false, true}) {
       SCOPED_TRACE(law == ContactLaw::yade ? "YADE's law" : "the common law");
       SCOPED_TRACE(top ? "a free top wall" : "frozen walls");
-      windowed_pass_changes_no_bit(law, top);
+      windowed_pass_changes_no_bit(Bed{law, top});
     }
+}
+
+// Nor with the grid cut into strips, where the far particles, those across
+// a strip's edge among them, are spread through the slots and the top
+// wall's far slots move before the window reaches them.
+TEST(WindowedPass, ChangesNoBitWithStrips) {
+  for (const bool top : {false, true}) {
+    SCOPED_TRACE(top ? "a free top wall" : "frozen walls");
+    windowed_pass_changes_no_bit(Bed{ContactLaw::liggghts, top, true});
+  }
 }
 
 // The blow-up report names the pair and the overlap a run of single steps

@@ -107,6 +107,15 @@ class CellGrid {
   void assign(const ParticleView& p, const Domain& d, double cell_size);
   // Whether assign() numbers a periodic middle axis folded (fold()); on by default.
   void set_folding(bool on) { folding_ = on; }
+  // Whether assign() cuts the middle axis into strips of about `cells`
+  // cells per slice (0: never; off by default). A strip is numbered whole,
+  // slowest axis first, before the next (strip_width()): a pair then
+  // reaches a slice of the strip ahead of its row, not one of the whole
+  // middle axis, but for the pairs across a strip's edge (docs/design.md
+  // §10). Strips replace the fold.
+  void set_strip_slice(std::int32_t cells) { strip_slice_ = cells; }
+  // Middle-axis cells of the widest strip, or 0: no strips.
+  [[nodiscard]] std::int32_t strip_width() const { return strip_; }
   [[nodiscard]] std::int32_t cell_count() const { return nx_ * ny_ * nz_; }
   [[nodiscard]] const std::vector<std::int32_t>& cell_of() const { return cell_of_; }
   [[nodiscard]] const std::vector<std::int32_t>& start() const { return start_; }
@@ -123,8 +132,10 @@ class CellGrid {
   // particles in cell order, a few runs of slots. `scratch` is the caller's.
   void forward_runs(std::int32_t c, std::vector<std::int32_t>& scratch,
                     std::vector<std::array<std::int32_t, 2>>& runs) const;
-  // Cells per layer of the slowest-numbered axis.
-  [[nodiscard]] std::int32_t slice_cells() const { return extent_of_rank_[1] * extent_of_rank_[2]; }
+  // Cells per layer of the slowest-numbered axis (of a strip, with strips).
+  [[nodiscard]] std::int32_t slice_cells() const {
+    return (strip_ > 0 ? strip_ : extent_of_rank_[1]) * extent_of_rank_[2];
+  }
   // Cells along the fastest-numbered axis: a column.
   [[nodiscard]] std::int32_t column_cells() const { return extent_of_rank_[2]; }
 
@@ -134,6 +145,10 @@ class CellGrid {
   // forward_runs where the fastest axis does not wrap: one run per column.
   void column_runs(std::int32_t c, std::vector<std::array<std::int32_t, 2>>& runs) const;
   [[nodiscard]] std::int32_t cell_index(const std::array<std::int32_t, 3>& at) const;
+  // The first cell of the column at (slowest, middle) axis coordinates.
+  [[nodiscard]] std::int32_t column_start(std::int32_t slow, std::int32_t middle) const;
+  [[nodiscard]] std::int32_t strip_first(std::int32_t s) const;  // its first middle-axis cell
+  [[nodiscard]] std::int32_t strip_of(std::int32_t middle) const;
   [[nodiscard]] std::int32_t fold(std::int32_t k) const;    // the middle axis's numbering
   [[nodiscard]] std::int32_t unfold(std::int32_t f) const;  // and back
   [[nodiscard]] std::array<std::int32_t, 3> cell_coordinates(std::int32_t c) const;
@@ -147,6 +162,9 @@ class CellGrid {
   std::array<std::int32_t, 3> extent_of_rank_{1, 1, 1};
   bool folding_ = true;
   bool fold_middle_ = false;
+  std::int32_t strip_slice_ = 0;
+  std::int32_t strips_ = 0;  // strips along the middle axis, 0: none
+  std::int32_t strip_ = 0;   // the widest one's middle-axis cells
   bool in_cell_order_ = false;
   std::vector<std::int32_t> cell_of_, start_, sorted_;
   // Scratch kept between rebuilds: a buffer the size of the particle or
@@ -170,17 +188,36 @@ std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid);
 // particle's load is written out once, whole, when its row is done (docs/
 // design.md §10). With the particles in cell order, every pair that a block
 // of `block` entries adds to lies within `slots` (a power of two) of the
-// block's first row, but those across the periodic boundary of the slowest
-// axis. Their far particles all lie at or past `far_from`, and their rows
-// all end `slots` before it, so their loads can wait apart until the window
-// reaches them. slots == 0: no window pays (a grid of few slices, or
-// particles not in cell order), and the pass adds in place.
+// block's first row, but those that reach further than `reach` (across the
+// periodic boundary of the slowest axis, or a strip's edge). Their far
+// particles' loads wait apart until the window reaches them: a far pair's
+// block starts a window or more before its far particle, and the blocks
+// come in order, so every far pair has added to it before the window does.
+// slots == 0: no window pays (a grid of few slices, or particles not in
+// cell order), and the pass adds in place.
+struct FarRead {
+  std::int32_t entry = 0;  // a far pair's entry
+  std::int32_t slot = 0;   // and its far particle
+};
 struct LoadWindow {
   std::int64_t slots = 0;
-  std::int64_t far_from = 0;
-  std::int64_t span = 0;  // every near pair within this many slots from its block's first row on
+  std::int64_t span = 0;  // every pair but the far ones within this many slots from its block's first row on
+  // The far particles, in slot order, then kFarEnd: the pass's cursors
+  // stop at it without a count to test.
+  std::vector<std::int32_t> far;
+  // far_index[s]: where far particle s is in `far` (only those are set).
+  std::vector<std::int32_t> far_index;
+  // The far pairs in entry order, for the prefetch (their far particles
+  // are not in the stream of slots a reach ahead of the rows), then one
+  // whose entry is kFarEnd.
+  std::vector<FarRead> far_reads;
+  static constexpr std::int32_t kFarEnd = 0x7fffffff;
+  [[nodiscard]] std::size_t far_particles() const { return far.empty() ? 0 : far.size() - 1; }
 };
-LoadWindow load_window(const NeighborList& list, std::int64_t n, std::int64_t block);
+// Plans `w` in place: its buffers are reused from one rebuild to the next.
+void plan_load_window(const NeighborList& list, std::int64_t n, std::int64_t block, std::int64_t reach,
+                      LoadWindow& w);
+LoadWindow load_window(const NeighborList& list, std::int64_t n, std::int64_t block, std::int64_t reach);
 
 // Brute-force O(N^2) reference for tests.
 std::vector<std::pair<std::int32_t, std::int32_t>> brute_force_pairs(const ParticleView& p,

@@ -103,6 +103,16 @@ struct Config {
   // records fit the caches, it cost 1.5 % at 1e4. It changes the order of
   // the sums, so a run's last bits.
   std::size_t fold_above = 32768;
+  // From this many particles on, the middle axis of the cell grid is cut
+  // into strips of about strip_slice_cells cells per slice
+  // (CellGrid::set_strip_slice), so that the prefetch reaches a slice of a
+  // strip ahead, not one of the whole axis: 0.92 of the step time at 8.5e5
+  // particles with 256 cells, 0.955 with 512, 1.10 with 128; 0.956 at
+  // 1.05e6 and 0.966 at 2.6e5, but 1.058 at 9.4e4, where the folded reach
+  // still fits L2 and the strips' edges only add far pairs (docs/design.md
+  // §10). It changes the order of the sums, so a run's last bits.
+  std::size_t strip_above = 131072;
+  std::int32_t strip_slice_cells = 256;
   // From this many particles on, each force pass of Simulation::run but
   // its last, where it sums the loads in a window, takes the next step's kick
   // and drift as it writes each load out, while the records are in cache,
@@ -217,6 +227,10 @@ class Simulation {
   // The window the force pass sums the loads in since the last rebuild
   // (LoadWindow; 0: none, the loads are added in place). For tests.
   [[nodiscard]] std::int64_t load_window_slots() const { return window_.slots; }
+  // The far particles of that window, and the strips of the cell grid
+  // (CellGrid::strip_width; 0: none). For tests.
+  [[nodiscard]] std::size_t load_window_far() const { return window_.far_particles(); }
+  [[nodiscard]] std::int32_t cell_strip_width() const { return grid_.strip_width(); }
   // Steps whose kick and drift the force pass before took (Config::integrate_ahead_above). For tests.
   [[nodiscard]] long long steps_ahead() const { return steps_ahead_; }
 

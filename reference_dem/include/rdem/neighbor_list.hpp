@@ -180,8 +180,9 @@ void build_neighbor_list(const ParticleView& p, const Domain& d, const CellGrid&
                          double skin, NeighborList& list);
 
 // With the particles numbered in the grid's cell order, the largest j - i of
-// any pair but those across the periodic boundary of the slowest axis: how far
-// ahead of its row the force pass finds a particle's records.
+// any pair within two slices of the slowest axis (all but those across its
+// periodic boundary, or a strip's edge): how far ahead of its row the force
+// pass finds a particle's records.
 std::int64_t forward_reach(const NeighborList& list, const CellGrid& grid);
 
 // The window the force pass sums the loads in, kept in cache while each

@@ -2,6 +2,7 @@
 # OpenMP, std) that knows nothing of dembench::common; the adapter in
 # adapters/reference maps cases and trajectories onto it.
 add_library(reference_dem
+  src/cell_numbering.cpp
   src/load_window.cpp
   src/neighbor_list.cpp
   src/simulation.cpp
@@ -35,6 +36,7 @@ if(DEMBENCH_BUILD_TESTS)
       tests/test_collisions.cpp
       tests/test_oblique_impact.cpp
       tests/test_neighbor_list.cpp
+      tests/test_load_window.cpp
       tests/test_history.cpp
       tests/test_conservation.cpp
       tests/test_windowed_pass.cpp

@@ -106,11 +106,11 @@ struct Config {
   // From this many particles on, the middle axis of the cell grid is cut
   // into strips of about strip_slice_cells cells per slice
   // (CellGrid::set_strip_slice), so that the prefetch reaches a slice of a
-  // strip ahead, not one of the whole axis: 0.92 of the step time at 8.5e5
-  // particles with 256 cells, 0.955 with 512, 1.10 with 128; 0.956 at
-  // 1.05e6 and 0.966 at 2.6e5, but 1.058 at 9.4e4, where the folded reach
-  // still fits L2 and the strips' edges only add far pairs (docs/design.md
-  // §10). It changes the order of the sums, so a run's last bits.
+  // strip ahead, not one of the whole axis: 0.923 of the step time at
+  // 8.5e5 particles and 0.969 at 1.05e6 with 256 cells (512: 0.955, 128:
+  // 1.105), but 1.058 at 9.4e4, where the folded reach still fits L2 and
+  // the strips' edges only add far pairs (docs/design.md §10). It changes
+  // the order of the sums, so a run's last bits.
   std::size_t strip_above = 131072;
   std::int32_t strip_slice_cells = 256;
   // From this many particles on, each force pass of Simulation::run but

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <random>
 #include <set>
 
 #include "cell_ordered_gas.hpp"
@@ -94,29 +93,14 @@ TEST(NeighbourList, SmallPeriodicBoxListsEachPairOnce) {
 // a fresh binning of the permuted particles.
 TEST(NeighbourList, FollowingTheSortEqualsRebinning) {
   const auto gas = random_gas(500, 0.2, 0.1, 0.15, 11);
-  std::vector<double> x, y, z, r;
-  std::vector<std::uint8_t> g;
-  for (const auto& q : gas) {
-    x.push_back(q.x[0]);
-    y.push_back(q.x[1]);
-    z.push_back(q.x[2]);
-    r.push_back(q.radius);
-    g.push_back(0);
-  }
   const Domain d{0.2, 0.15, true, true};
-  const auto n = static_cast<std::int32_t>(x.size());
   CellGrid grid;
-  grid.assign(ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}, d, 0.025);
-  const std::vector<std::int32_t> order = grid.sorted();
-  auto permuted = [&](const std::vector<double>& v) {
-    std::vector<double> out;
-    for (const std::int32_t k : order) out.push_back(v[static_cast<std::size_t>(k)]);
-    return out;
-  };
-  const auto px = permuted(x), py = permuted(y), pz = permuted(z), pr = permuted(r);
+  grid.assign(test::GasArrays(gas).view(), d, 0.025);
+  std::vector<ParticleInit> permuted;
+  for (const std::int32_t k : grid.sorted()) permuted.push_back(gas[static_cast<std::size_t>(k)]);
   grid.follow_sort();
   CellGrid fresh;
-  fresh.assign(ParticleView{px.data(), py.data(), pz.data(), pr.data(), g.data(), n}, d, 0.025);
+  fresh.assign(test::GasArrays(permuted).view(), d, 0.025);
   EXPECT_EQ(grid.cell_of(), fresh.cell_of());
   EXPECT_EQ(grid.sorted(), fresh.sorted());
   EXPECT_EQ(grid.start(), fresh.start());
@@ -169,27 +153,23 @@ TEST(NeighbourList, PackedRecordsGiveTheScalarLoopsList) {
   const double lx = 0.2, ly = 0.1, lz = 0.15;
   auto gas = random_gas(4000, lx, ly, lz, 17);
   CellGrid grid;
-  std::vector<double> x, y, z, r;
-  for (const auto& q : gas) x.push_back(q.x[0]), y.push_back(q.x[1]), z.push_back(q.x[2]), r.push_back(q.radius);
-  std::vector<std::uint8_t> g;
-  for (const auto& q : gas) g.push_back(q.group == Group::free ? 0 : 1);
   const Domain d{lx, lz, true, true};
   const auto n = static_cast<std::int32_t>(gas.size());
-  grid.assign(ParticleView{x.data(), y.data(), z.data(), r.data(), g.data(), n}, d, 0.025);
+  grid.assign(test::GasArrays(gas, true).view(), d, 0.025);
   // Into cell order, as the engine keeps its particles.
+  std::vector<ParticleInit> sorted;
   std::vector<PosRad> packed;
-  std::vector<double> sx, sy, sz, sr;
-  std::vector<std::uint8_t> sg;
   for (const std::int32_t k : grid.sorted()) {
-    const auto u = static_cast<std::size_t>(k);
-    packed.push_back({x[u], y[u], z[u], r[u]});
-    sx.push_back(x[u]), sy.push_back(y[u]), sz.push_back(z[u]), sr.push_back(r[u]), sg.push_back(g[u]);
+    const ParticleInit& q = gas[static_cast<std::size_t>(k)];
+    sorted.push_back(q);
+    packed.push_back({q.x[0], q.x[1], q.x[2], q.radius});
   }
   grid.follow_sort();
+  const test::GasArrays plain(sorted, true);
   NeighborList four, one;
-  build_neighbor_list(ParticleView{&packed[0].x, &packed[0].y, &packed[0].z, &packed[0].r, sg.data(), n, 4}, d, grid,
-                      0.004, four);
-  build_neighbor_list(ParticleView{sx.data(), sy.data(), sz.data(), sr.data(), sg.data(), n}, d, grid, 0.004, one);
+  build_neighbor_list(ParticleView{&packed[0].x, &packed[0].y, &packed[0].z, &packed[0].r, plain.g.data(), n, 4}, d,
+                      grid, 0.004, four);
+  build_neighbor_list(plain.view(), d, grid, 0.004, one);
   ASSERT_EQ(four.entries.size(), one.entries.size());
   ASSERT_GT(one.entries.size(), gas.size());
   for (std::size_t k = 0; k < one.entries.size(); ++k) {
